@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.18)
+project(polydem VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: the engine is useless when built without optimisation.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every library from Debian's packages, found by its own CMake config: no vendored copies.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS thread)
+find_package(CGAL REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+# Bit-identical results for any thread count also need the compiler not to fuse a*b+c
+# differently in different inlining contexts (ARCHITECTURE.md section 3).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+add_subdirectory(engine)
+add_subdirectory(plugins)
+add_subdirectory(engine/app)
+
+enable_testing()
+add_subdirectory(tests)

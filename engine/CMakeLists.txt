@@ -1,0 +1,20 @@
+# The engine library: data, scheduler, case reader, step loop, writers. Shared, so that plugin
+# libraries loaded at run time link against the same engine the program uses.
+add_library(polydem_engine SHARED
+  core/params.cpp
+  core/particle_store.cpp
+  core/registry.cpp
+  core/contact_table.cpp
+  core/shape_library.cpp
+  sched/thread_pool.cpp
+  case/case_error.cpp
+  case/case_reader.cpp
+  geom/bounding_box.cpp
+  geom/disc_contacts.cpp
+  sim/simulation.cpp
+  io/atomic_file.cpp
+  io/run_report.cpp
+  io/csv_series.cpp
+)
+target_include_directories(polydem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
+target_link_libraries(polydem_engine PUBLIC Eigen3::Eigen Boost::thread Threads::Threads ${CMAKE_DL_LIBS})

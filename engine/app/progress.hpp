@@ -1,0 +1,26 @@
+#pragma once
+// Progress of a long run: on a terminal a bar with steps per second and ETA, redrawn a few times
+// per second; otherwise (a log file, CI) one line every few seconds.
+#include <chrono>
+#include <cstdio>
+
+#include "sim/simulation.hpp"
+
+namespace polydem {
+
+class ProgressMonitor final : public RunMonitor {
+ public:
+  explicit ProgressMonitor(bool quiet);
+  void step_done(const World& world, long long done, long long total) override;
+  void end();  // finishes the bar's line
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool quiet_, terminal_;
+  bool drawn_ = false;
+  Clock::time_point start_, last_;
+  long long last_done_ = 0;
+  double rate_ = 0;  // steps/s, smoothed
+};
+
+}  // namespace polydem

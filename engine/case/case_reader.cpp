@@ -1,0 +1,246 @@
+#include "case_reader.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace polydem {
+namespace {
+
+struct Word {
+  std::string text;
+  int column;  // 1-based, in the original line
+};
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+bool valid_variable_name(const std::string& name) {
+  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+const char* const kCommandList =
+    "variable, timestep, gravity, plugin, run, broadphase, narrowphase, force, integrator, source, "
+    "boundary, probe, output";
+
+class Reader {
+ public:
+  Reader(std::string name, const Variables& cli, Registry& registry, std::string base_dir)
+      : name_(std::move(name)), cli_(cli), registry_(registry), base_dir_(std::move(base_dir)) {
+    script_.path = name_;
+  }
+
+  CaseScript read(std::istream& in) {
+    std::string raw;
+    while (std::getline(in, raw)) {
+      ++line_no_;
+      line_text_ = raw;
+      if (!raw.empty() && raw.back() == '\r') line_text_.pop_back();
+      read_line();
+    }
+    for (const auto& [k, v] : cli_)
+      if (!script_.variables.count(k)) script_.variables[k] = v;
+    return std::move(script_);
+  }
+
+ private:
+  CaseLocation at(const Word* w) const {
+    CaseLocation loc{name_, line_no_, 0, line_text_, ""};
+    if (w) {
+      loc.column = w->column;
+      loc.word = w->text;
+    }
+    return loc;
+  }
+  [[noreturn]] void fail(const Word* w, const std::string& message) const { throw CaseError(at(w), message); }
+
+  std::vector<Word> split() const {
+    std::vector<Word> words;
+    const std::string& s = line_text_;
+    std::size_t k = 0;
+    while (k < s.size()) {
+      while (k < s.size() && std::isspace(static_cast<unsigned char>(s[k]))) ++k;
+      if (k >= s.size() || s[k] == '#') break;
+      const std::size_t start = k;
+      while (k < s.size() && !std::isspace(static_cast<unsigned char>(s[k])) && s[k] != '#') ++k;
+      words.push_back({s.substr(start, k - start), static_cast<int>(start) + 1});
+    }
+    return words;
+  }
+
+  // Replaces every ${name} in the word. Command-line values win over `variable` lines.
+  void substitute(Word& w) const {
+    std::string out;
+    std::size_t k = 0;
+    while (k < w.text.size()) {
+      if (w.text[k] == '$' && k + 1 < w.text.size() && w.text[k + 1] == '{') {
+        const std::size_t close = w.text.find('}', k + 2);
+        if (close == std::string::npos) fail(&w, "unclosed '${' in '" + w.text + "'; write ${name}");
+        const std::string name = w.text.substr(k + 2, close - k - 2);
+        auto cli = cli_.find(name);
+        auto file = script_.variables.find(name);
+        if (cli != cli_.end()) out += cli->second;
+        else if (file != script_.variables.end()) out += file->second;
+        else {
+          std::string known;
+          for (const auto& [n, v] : script_.variables) known += (known.empty() ? "" : ", ") + n;
+          for (const auto& [n, v] : cli_)
+            if (!script_.variables.count(n)) known += (known.empty() ? "" : ", ") + n;
+          fail(&w, "undefined variable '" + name + "'; defined so far: " + (known.empty() ? "none" : known) +
+                       " (define it with 'variable " + name + " VALUE' or -var " + name + " VALUE)");
+        }
+        k = close + 1;
+      } else {
+        out += w.text[k++];
+      }
+    }
+    w.text = out;
+  }
+
+  void expect_count(const std::vector<Word>& w, std::size_t n, const std::string& usage) const {
+    if (w.size() < n) fail(&w[0], "'" + w[0].text + "' needs more words; usage: " + usage);
+    if (w.size() > n) fail(&w[n], "unexpected word '" + w[n].text + "'; usage: " + usage);
+  }
+
+  double real_word(const Word& w, const ParamSpec& spec) const {
+    try {
+      return parse_real(spec, w.text);
+    } catch (const ParamError& e) {
+      fail(&w, e.what());
+    }
+  }
+
+  void read_line() {
+    std::vector<Word> words = split();
+    if (words.empty()) return;
+    // The variable's name is not substituted (so 'variable seed 7' can follow -var seed 3).
+    for (std::size_t k = 0; k < words.size(); ++k)
+      if (!(k == 1 && words[0].text == "variable")) substitute(words[k]);
+    const std::string& cmd = words[0].text;
+
+    if (cmd == "variable") {
+      expect_count(words, 3, "variable NAME VALUE");
+      if (!valid_variable_name(words[1].text))
+        fail(&words[1], "'" + words[1].text + "' is not a variable name (letters, digits, _; not starting with a digit)");
+      if (!cli_.count(words[1].text)) script_.variables[words[1].text] = words[2].text;
+      return;
+    }
+    if (cmd == "timestep") {
+      expect_count(words, 2, "timestep DT (seconds)");
+      ParamSpec spec{"timestep", ParamType::Real, std::nullopt, "s", "", {}, 0.0, std::nullopt, true};
+      Command c = make(CommandType::Timestep, words[0]);
+      c.timestep = real_word(words[1], spec);
+      have_timestep_ = true;
+      script_.commands.push_back(std::move(c));
+      return;
+    }
+    if (cmd == "gravity") {
+      expect_count(words, 3, "gravity GX GY (m/s^2)");
+      ParamSpec spec{"gravity", ParamType::Real, std::nullopt, "m/s^2", "", {}, std::nullopt, std::nullopt};
+      Command c = make(CommandType::Gravity, words[0]);
+      c.gravity = Vec2(real_word(words[1], spec), real_word(words[2], spec));
+      script_.commands.push_back(std::move(c));
+      return;
+    }
+    if (cmd == "run") {
+      expect_count(words, 2, "run N (steps)");
+      ParamSpec spec{"run", ParamType::Integer, std::nullopt, "", "", {}, 0.0, std::nullopt};
+      Command c = make(CommandType::Run, words[0]);
+      try {
+        c.steps = parse_integer(spec, words[1].text);
+      } catch (const ParamError& e) {
+        fail(&words[1], e.what());
+      }
+      if (!have_timestep_) fail(&words[0], "'run' before any 'timestep' line; set the time step first, e.g. 'timestep 1e-5'");
+      script_.commands.push_back(std::move(c));
+      return;
+    }
+    if (cmd == "plugin") {
+      if (words.size() < 2 || words[1].text != "load")
+        fail(words.size() < 2 ? &words[0] : &words[1], "expected 'plugin load PATH'");
+      expect_count(words, 3, "plugin load PATH");
+      std::string path = words[2].text;
+      if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path))
+        path = base_dir_ + "/" + path;
+      try {
+        registry_.load_library(path);
+      } catch (const RegistryError& e) {
+        fail(&words[2], e.what());
+      }
+      return;
+    }
+    for (StageKind kind : kAllStageKinds)
+      if (cmd == to_string(kind)) return read_stage(kind, words);
+    fail(&words[0], "unknown command '" + cmd + "'; commands are " + kCommandList);
+  }
+
+  Command make(CommandType type, const Word& w) const {
+    Command c;
+    c.type = type;
+    c.where = at(&w);
+    return c;
+  }
+
+  void read_stage(StageKind kind, const std::vector<Word>& words) {
+    if (words.size() < 2)
+      fail(&words[0], "'" + words[0].text + "' needs a plugin name; available: " + registry_.names_of_kind(kind));
+    const PluginInfo* info = registry_.find(kind, words[1].text);
+    if (!info)
+      fail(&words[1], "unknown " + std::string(describe(kind)) + " '" + words[1].text +
+                          "'; available: " + registry_.names_of_kind(kind));
+    std::vector<std::string> rest;
+    for (std::size_t k = 2; k < words.size(); ++k) rest.push_back(words[k].text);
+    // The word an error points at: a bad value, or the key itself when the key is the problem.
+    auto word_for = [&](const ParamError& e) -> const Word* {
+      for (std::size_t k = 2; k < words.size(); k += 2)
+        if (words[k].text == e.key) return e.at_value && k + 1 < words.size() ? &words[k + 1] : &words[k];
+      return &words[1];
+    };
+    Command c = make(CommandType::Stage, words[0]);
+    c.plugin = info;
+    try {
+      ParamSet params = ParamSet::parse(info->params, rest);
+      c.stage = info->create(params);
+    } catch (const ParamError& e) {
+      fail(word_for(e), std::string(describe(kind)) + " '" + info->name + "': " + e.what());
+    } catch (const std::exception& e) {
+      fail(&words[1], std::string(describe(kind)) + " '" + info->name + "': " + e.what());
+    }
+    script_.commands.push_back(std::move(c));
+  }
+
+  std::string name_;
+  const Variables& cli_;
+  Registry& registry_;
+  std::string base_dir_;
+  CaseScript script_;
+  int line_no_ = 0;
+  std::string line_text_;
+  bool have_timestep_ = false;
+};
+
+}  // namespace
+
+CaseScript read_case_text(const std::string& text, const std::string& name, const Variables& cli,
+                          Registry& registry, const std::string& base_dir) {
+  std::istringstream in(text);
+  return Reader(name, cli, registry, base_dir).read(in);
+}
+
+CaseScript read_case_file(const std::string& path, const Variables& cli, Registry& registry) {
+  std::ifstream in(path);
+  if (!in) {
+    CaseLocation loc{path, 0, 0, "", ""};
+    throw CaseError(loc, exists(path) ? "cannot read the case file" : "no such case file");
+  }
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  return Reader(path, cli, registry, dir).read(in);
+}
+
+}  // namespace polydem

@@ -1,0 +1,29 @@
+#pragma once
+// Reads LAMMPS-style case files: one command per line, words separated by blanks, '#' starts a
+// comment, ${name} is replaced by a variable's value. Variables come from `variable NAME VALUE`
+// lines and from the command line (-var NAME VALUE); the command line wins, so a case file's
+// `variable` lines are its defaults and an ensemble is one shell loop over -var seed N.
+//
+// Commands:
+//   variable NAME VALUE          timestep DT            gravity GX GY
+//   plugin load PATH             run N
+//   broadphase|narrowphase|force|integrator NAME [key value]...   (one of each; a new line replaces)
+//   source|boundary|probe|output NAME [key value]...              (any number)
+#include <map>
+#include <string>
+
+#include "case_script.hpp"
+
+namespace polydem {
+
+using Variables = std::map<std::string, std::string>;
+
+// Throws CaseError for any problem; loads plugin libraries into `registry` as it reads.
+CaseScript read_case_file(const std::string& path, const Variables& command_line, Registry& registry);
+
+// The same for text in memory (tests, generated cases). `name` stands for the file in messages;
+// relative plugin paths resolve against `base_dir` when not found from the current directory.
+CaseScript read_case_text(const std::string& text, const std::string& name, const Variables& command_line,
+                          Registry& registry, const std::string& base_dir = ".");
+
+}  // namespace polydem

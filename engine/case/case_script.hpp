@@ -1,0 +1,40 @@
+#pragma once
+// A case file read and checked in full, ready to execute. Reading builds every stage (so a bad
+// parameter on line 40 is reported before the run on line 10 starts), loads plugin libraries and
+// substitutes variables; executing the commands in order is the Simulation's job.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../core/registry.hpp"
+#include "../core/types.hpp"
+#include "case_error.hpp"
+
+namespace polydem {
+
+enum class CommandType { Timestep, Gravity, Stage, Run };
+
+struct Command {
+  CommandType type = CommandType::Run;
+  CaseLocation where;
+  double timestep = 0;         // Timestep
+  Vec2 gravity{0, 0};          // Gravity
+  long long steps = 0;         // Run
+  const PluginInfo* plugin = nullptr;  // Stage
+  std::unique_ptr<Stage> stage;        // Stage: built when read, handed over when executed
+};
+
+struct CaseScript {
+  std::string path;
+  std::vector<Command> commands;
+  std::map<std::string, std::string> variables;  // final values, for the run's summary
+  long long total_steps() const {
+    long long n = 0;
+    for (const auto& c : commands)
+      if (c.type == CommandType::Run) n += c.steps;
+    return n;
+  }
+};
+
+}  // namespace polydem

@@ -1,0 +1,64 @@
+#pragma once
+// The persistent table of candidate pairs and their contacts. One record per pair (i < j, store
+// indices) whose bounding boxes overlap, kept from step to step so that a contact's history
+// (tangential spring, last overlap area, closest features) survives. Records are kept sorted by
+// (i, j): that order is canonical, so every sum over contacts is the same for any thread count,
+// and carrying history over is one linear merge of two sorted lists per step.
+#include <vector>
+
+#include "types.hpp"
+
+namespace polydem {
+
+struct Pair {
+  std::uint32_t i, j;  // i < j
+  friend bool operator<(const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; }
+  friend bool operator==(const Pair& a, const Pair& b) { return a.i == b.i && a.j == b.j; }
+};
+
+using PairList = std::vector<Pair>;
+
+struct Contact {
+  std::uint32_t i = 0, j = 0;
+  // Written by the narrowphase.
+  bool touching = false;
+  double distance = 0;  // surface gap; negative when the bodies overlap
+  Vec2 normal{0, 0};    // unit, pointing from body i to body j
+  Vec2 point{0, 0};     // where the contact force acts
+  std::int32_t feature_i = -1, feature_j = -1;  // closest features, the warm start
+  // History, kept while the pair stays a candidate.
+  Vec2 tangential_spring{0, 0};
+  double old_area = 0;
+  // Written by the force law: the force body i exerts on body j (j exerts the opposite on i),
+  // and the torque each body receives.
+  Vec2 force{0, 0};
+  double torque_i = 0, torque_j = 0;
+};
+
+class ContactTable {
+ public:
+  // Replaces the pair set by `sorted_pairs`: records of pairs that stay keep their history,
+  // new pairs start fresh, pairs that left are dropped. O(old + new).
+  void update(const PairList& sorted_pairs);
+
+  std::vector<Contact>& records() { return records_; }
+  const std::vector<Contact>& records() const { return records_; }
+  std::size_t size() const { return records_.size(); }
+
+  // Each body's contacts in canonical order, as (contact index, +1 if the body is j / -1 if i).
+  // Rebuilt by index_bodies after update, so per-body sums need no locks.
+  struct BodyContact {
+    std::uint32_t contact;
+    std::int32_t sign;
+  };
+  void index_bodies(std::size_t body_count);
+  const BodyContact* body_begin(std::size_t body) const { return &by_body_[offsets_[body]]; }
+  const BodyContact* body_end(std::size_t body) const { return &by_body_[offsets_[body + 1]]; }
+
+ private:
+  std::vector<Contact> records_, spare_;
+  std::vector<std::uint32_t> offsets_, fill_;
+  std::vector<BodyContact> by_body_;
+};
+
+}  // namespace polydem

@@ -1,0 +1,32 @@
+#include "particle_store.hpp"
+
+#include <limits>
+
+#include "shape_library.hpp"
+
+namespace polydem {
+
+std::size_t ParticleStore::add(const NewBody& b, const ShapeLibrary& shapes, double time_now) {
+  const Shape& s = shapes[b.shape];
+  const double inf = std::numeric_limits<double>::infinity();
+  position.push_back(b.position);
+  velocity.push_back(b.fixed ? Vec2(0, 0) : b.velocity);
+  force.push_back(Vec2(0, 0));
+  angle.push_back(b.angle);
+  omega.push_back(b.fixed ? 0.0 : b.omega);
+  torque.push_back(0);
+  const double m = b.density * s.area;
+  const double inertia_value = b.density * s.second_moment;
+  mass.push_back(b.fixed ? inf : m);
+  inertia.push_back(b.fixed ? inf : inertia_value);
+  inv_mass.push_back(b.fixed ? 0.0 : 1.0 / m);
+  inv_inertia.push_back(b.fixed ? 0.0 : 1.0 / inertia_value);
+  radius.push_back(s.radius);
+  shape.push_back(b.shape);
+  flags.push_back(b.fixed ? kFixed : 0);
+  id.push_back(b.fixed ? next_fixed_id_-- : static_cast<std::int64_t>(mobile_count_++));
+  pour_time.push_back(time_now);
+  return position.size() - 1;
+}
+
+}  // namespace polydem

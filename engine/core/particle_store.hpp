@@ -1,0 +1,56 @@
+#pragma once
+// All bodies of a simulation as a structure of arrays. The hot arrays (kinematics, forces,
+// mass properties) are what the per-step kernels stream over; ids and pour times are cold.
+// Walls and floors are bodies too, flagged fixed: they take part in contacts like any other
+// polygon, their integrator skips them, and the force they receive is what a base-pressure
+// probe measures (the paper's code does the same).
+#include <vector>
+
+#include "types.hpp"
+
+namespace polydem {
+
+enum BodyFlags : std::uint8_t {
+  kFixed = 1,  // infinite mass: never moved by forces
+};
+
+struct NewBody {
+  std::uint32_t shape = 0;
+  Vec2 position{0, 0};
+  double angle = 0;
+  Vec2 velocity{0, 0};
+  double omega = 0;
+  double density = 1;  // kg/m^2: in 2D a body's mass is per unit depth
+  bool fixed = false;
+};
+
+class ShapeLibrary;
+
+class ParticleStore {
+ public:
+  // Index of the new body. Mobile particles get ids 0, 1, 2, ... in insertion order; fixed
+  // bodies get ids -1, -2, ... so that particle ids are what a user counts.
+  std::size_t add(const NewBody& body, const ShapeLibrary& shapes, double time_now);
+
+  std::size_t size() const { return position.size(); }
+  std::size_t mobile_count() const { return mobile_count_; }
+  bool fixed(std::size_t i) const { return flags[i] & kFixed; }
+
+  // Hot state.
+  std::vector<Vec2> position, velocity, force;
+  std::vector<double> angle, omega, torque;
+  std::vector<double> inv_mass, inv_inertia;  // zero for fixed bodies
+  std::vector<double> mass, inertia;          // kg/m and kg m (per unit depth); +inf when fixed
+  std::vector<double> radius;                 // bounding radius, copied from the shape
+  std::vector<std::uint32_t> shape;
+  std::vector<std::uint8_t> flags;
+  // Cold bookkeeping.
+  std::vector<std::int64_t> id;
+  std::vector<double> pour_time;
+
+ private:
+  std::size_t mobile_count_ = 0;
+  std::int64_t next_fixed_id_ = -1;
+};
+
+}  // namespace polydem

@@ -1,0 +1,78 @@
+#include "shape_library.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace polydem {
+
+Shape make_disc(double radius) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw ShapeError("a disc needs a positive finite radius, got " + std::to_string(radius));
+  Shape s;
+  s.kind = ShapeKind::Disc;
+  s.radius = radius;
+  s.area = M_PI * radius * radius;
+  s.second_moment = 0.5 * s.area * radius * radius;
+  return s;
+}
+
+Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
+  const std::size_t n = corners.size();
+  if (n < 3 || n > static_cast<std::size_t>(kMaxPolygonCorners))
+    throw ShapeError("a polygon needs 3 to " + std::to_string(kMaxPolygonCorners) +
+                     " corners, got " + std::to_string(n));
+  // Signed area, centroid and second moment by the shoelace decomposition into triangles
+  // (origin, p_k, p_k+1); exact up to rounding for any simple polygon.
+  double twice_area = 0;
+  Vec2 moment1(0, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& a = corners[k];
+    const Vec2& b = corners[(k + 1) % n];
+    const double c = cross(a, b);
+    twice_area += c;
+    moment1 += c * (a + b);
+  }
+  if (!(std::abs(twice_area) > 0) || !std::isfinite(twice_area))
+    throw ShapeError("a polygon's corners enclose no area");
+  if (twice_area < 0) {
+    std::reverse(corners.begin(), corners.end());
+    twice_area = -twice_area;
+    moment1 = -moment1;
+  }
+  const Vec2 centroid = moment1 / (3.0 * twice_area);
+  for (auto& p : corners) p -= centroid;
+  if (centroid_out) *centroid_out = centroid;
+
+  Shape s;
+  s.kind = ShapeKind::Polygon;
+  s.area = 0.5 * twice_area;
+  double j = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& a = corners[k];
+    const Vec2& b = corners[(k + 1) % n];
+    // Convex and counter-clockwise: every turn is to the left.
+    const Vec2& c = corners[(k + 2) % n];
+    if (!(cross(b - a, c - b) > 0))
+      throw ShapeError("a polygon must be strictly convex (corner " + std::to_string((k + 1) % n) +
+                       " turns the wrong way or repeats its neighbour)");
+    j += cross(a, b) * (a.squaredNorm() + a.dot(b) + b.squaredNorm());
+    s.radius = std::max(s.radius, a.norm());
+    const Vec2 edge = b - a;
+    s.edge_normals.push_back(Vec2(edge.y(), -edge.x()).normalized());
+  }
+  s.second_moment = j / 12.0;
+  s.vertices = std::move(corners);
+  return s;
+}
+
+std::uint32_t ShapeLibrary::add(Shape shape) {
+  for (std::size_t k = 0; k < shapes_.size(); ++k) {
+    const Shape& s = shapes_[k];
+    if (s.kind == shape.kind && s.radius == shape.radius && s.vertices == shape.vertices)
+      return static_cast<std::uint32_t>(k);
+  }
+  shapes_.push_back(std::move(shape));
+  return static_cast<std::uint32_t>(shapes_.size() - 1);
+}
+
+}  // namespace polydem

@@ -1,0 +1,85 @@
+#pragma once
+// The stage kinds of one time step (ARCHITECTURE.md section 1). Each is a small interface with
+// one coarse call per step: the loops over particles and pairs stay inside the plugin, where the
+// compiler can inline the kernels; there is never a virtual call per pair.
+#include <string>
+
+#include "contact_table.hpp"
+
+namespace polydem {
+
+struct World;
+class TaskSystem;
+
+enum class StageKind { Broadphase, Narrowphase, Force, Integrator, Source, Boundary, Probe, Output };
+inline constexpr StageKind kAllStageKinds[] = {StageKind::Broadphase, StageKind::Narrowphase,
+                                               StageKind::Force,      StageKind::Integrator,
+                                               StageKind::Source,     StageKind::Boundary,
+                                               StageKind::Probe,      StageKind::Output};
+
+// The case-file command word of each kind ("broadphase", "force", ...).
+const char* to_string(StageKind kind);
+// What one plugin of the kind is called in messages ("force law", ...).
+const char* describe(StageKind kind);
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+};
+
+// Finds every pair (i < j) whose bounding boxes overlap, at least one body mobile; sorted.
+class Broadphase : public Stage {
+ public:
+  virtual void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) = 0;
+};
+
+// For every record in world.contacts: distance, normal, contact point, touching flag.
+class Narrowphase : public Stage {
+ public:
+  virtual void detect(World& world, TaskSystem& tasks) = 0;
+};
+
+// For every touching record: the force and torques, into the record (never into the bodies).
+class ForceLaw : public Stage {
+ public:
+  virtual void compute(World& world, TaskSystem& tasks) = 0;
+  // Largest time step this law integrates stably for the current bodies (s), or +inf.
+  virtual double stable_timestep(const World& world) const = 0;
+  // Energy stored in the contacts' springs (J per unit depth), for energy bookkeeping.
+  virtual double stored_energy(const World& world) const = 0;
+};
+
+// Advances the mobile bodies: predict before the forces, correct after them.
+class Integrator : public Stage {
+ public:
+  virtual void predict(World& world, TaskSystem& tasks) = 0;
+  virtual void correct(World& world, TaskSystem& tasks) = 0;
+};
+
+// Inserts particles; called every step, after predict and before the broadphase.
+class Source : public Stage {
+ public:
+  virtual void insert(World& world) = 0;
+};
+
+// Walls and floors: creates its fixed bodies once, may move them every step.
+class Boundary : public Stage {
+ public:
+  virtual void create(World& world) = 0;
+  virtual void update(World& /*world*/) {}
+};
+
+// Called after every step; decides itself when to act, and writes its files in finish.
+class Observer : public Stage {
+ public:
+  virtual void observe(const World& world) = 0;
+  virtual void finish(const World& world) = 0;
+};
+
+// Measurements (pressures, stresses, energies) that accumulate over steps.
+class Probe : public Observer {};
+
+// Writers of state (CSV tables, VTK frames).
+class Output : public Observer {};
+
+}  // namespace polydem

@@ -1,0 +1,28 @@
+#pragma once
+// The mutable state of one simulation: bodies, their shapes, the contact table and the clock.
+// Every stage reads and writes the world; none keeps a private copy of particle state.
+#include <string>
+
+#include "contact_table.hpp"
+#include "particle_store.hpp"
+#include "shape_library.hpp"
+
+namespace polydem {
+
+struct World {
+  ShapeLibrary shapes;
+  ParticleStore bodies;
+  ContactTable contacts;
+  Vec2 gravity{0, 0};
+  double dt = 0;             // s; 0 until the case sets `timestep`
+  double time = 0;           // s
+  std::int64_t step = 0;
+  std::string output_dir;    // where probes and outputs write
+  // True while forces are evaluated at the start of a run without advancing time: force laws
+  // must then leave their history (tangential springs, old areas) untouched, as LAMMPS does.
+  bool setup_pass = false;
+  // The active force law, for observers that report the energy stored in contacts.
+  const class ForceLaw* force_law = nullptr;
+};
+
+}  // namespace polydem

@@ -1,0 +1,20 @@
+#pragma once
+// Files are written to NAME.tmp, flushed and renamed over NAME, so a reader (or a crash half-way)
+// never sees a half-written file: there is the old one or the new one.
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace polydem {
+
+// Calls `fill` with a stream to the temporary file; throws std::runtime_error naming the path
+// when the file cannot be written (disk full, no permission).
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
+
+// Creates the directory and its parents; throws std::runtime_error naming the path on failure.
+void make_directories(const std::string& path);
+
+// Shortest text that reads back as exactly the same double.
+std::string exact(double value);
+
+}  // namespace polydem

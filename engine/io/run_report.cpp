@@ -1,0 +1,130 @@
+#include "run_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <sstream>
+
+#include "atomic_file.hpp"
+
+namespace polydem {
+namespace {
+
+std::vector<std::size_t> mobile_in_id_order(const ParticleStore& b) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (!b.fixed(i)) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return b.id[x] < b.id[y]; });
+  return order;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+// JSON has no infinity or NaN: write null rather than an unreadable file.
+std::string json_number(double v) { return std::isfinite(v) ? exact(v) : "null"; }
+
+}  // namespace
+
+std::uint64_t state_hash(const ParticleStore& b) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&](double v) {
+    unsigned char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    for (unsigned char byte : bytes) {
+      h ^= byte;
+      h *= 0x100000001b3ull;
+    }
+  };
+  for (std::size_t i : mobile_in_id_order(b)) {
+    mix(b.position[i].x());
+    mix(b.position[i].y());
+    mix(b.angle[i]);
+    mix(b.velocity[i].x());
+    mix(b.velocity[i].y());
+    mix(b.omega[i]);
+  }
+  return h;
+}
+
+std::string hash_text(std::uint64_t hash) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+void write_final_csv(const std::string& path, const ParticleStore& b) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "id,x,y,angle,vx,vy,omega\n";
+    for (std::size_t i : mobile_in_id_order(b)) {
+      out << b.id[i] << ',' << exact(b.position[i].x()) << ',' << exact(b.position[i].y()) << ','
+          << exact(b.angle[i]) << ',' << exact(b.velocity[i].x()) << ',' << exact(b.velocity[i].y()) << ','
+          << exact(b.omega[i]) << '\n';
+    }
+  });
+}
+
+void write_summary_json(const std::string& path, const Simulation& sim, const CaseScript& script,
+                        const RunFacts& facts) {
+  const World& w = sim.world();
+  const std::size_t particles = w.bodies.mobile_count();
+  const long long steps = sim.steps_run();
+  std::size_t touching = 0;
+  for (const Contact& c : w.contacts.records()) touching += c.touching;
+  const double rate = facts.wall_seconds > 0 ? static_cast<double>(particles) * steps / facts.wall_seconds : 0.0;
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "{\n";
+    out << "  \"case\": " << json_string(facts.case_path) << ",\n";
+    out << "  \"particles\": " << particles << ",\n";
+    out << "  \"fixed_bodies\": " << w.bodies.size() - particles << ",\n";
+    out << "  \"steps\": " << steps << ",\n";
+    out << "  \"time\": " << json_number(w.time) << ",\n";
+    out << "  \"timestep\": " << json_number(w.dt) << ",\n";
+    out << "  \"threads\": " << facts.threads << ",\n";
+    out << "  \"wall_seconds\": " << json_number(facts.wall_seconds) << ",\n";
+    out << "  \"particle_steps_per_second\": " << json_number(rate) << ",\n";
+    out << "  \"contacts\": " << touching << ",\n";
+    out << "  \"candidate_pairs\": " << w.contacts.size() << ",\n";
+    out << "  \"stage_seconds\": {";
+    for (std::size_t k = 0; k < kStageParts; ++k)
+      out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": " << json_number(sim.timers().seconds(k));
+    out << "},\n";
+    out << "  \"pipeline\": [";
+    bool first = true;
+    for (const auto& [kind, name] : sim.pipeline()) {
+      out << (first ? "" : ", ") << "{\"kind\": " << json_string(kind) << ", \"plugin\": " << json_string(name) << "}";
+      first = false;
+    }
+    out << "],\n";
+    out << "  \"variables\": {";
+    first = true;
+    for (const auto& [name, value] : script.variables) {
+      out << (first ? "" : ", ") << json_string(name) << ": " << json_string(value);
+      first = false;
+    }
+    out << "},\n";
+    out << "  \"state_hash\": " << json_string(hash_text(state_hash(w.bodies))) << "\n";
+    out << "}\n";
+  });
+}
+
+}  // namespace polydem

@@ -1,0 +1,29 @@
+#pragma once
+// The files every run leaves in its output directory, the contract later tools rely on:
+//   final.csv     id,x,y,angle,vx,vy,omega per particle, in id order, every digit (round-trip exact)
+//   summary.json  particles, steps, threads, wall_seconds, particle_steps_per_second,
+//                 stage_seconds{...}, state_hash, and the case's pipeline and variables
+#include <cstdint>
+#include <string>
+
+#include "../case/case_script.hpp"
+#include "../sim/simulation.hpp"
+
+namespace polydem {
+
+// FNV-1a over the exact bytes of x, y, angle, vx, vy, omega of every mobile particle, taken in
+// id order: independent of how particles are stored, equal only for bit-identical states.
+std::uint64_t state_hash(const ParticleStore& bodies);
+std::string hash_text(std::uint64_t hash);  // "0x" and 16 hex digits
+
+void write_final_csv(const std::string& path, const ParticleStore& bodies);
+
+struct RunFacts {
+  std::string case_path;
+  unsigned threads = 1;
+  double wall_seconds = 0;
+};
+void write_summary_json(const std::string& path, const Simulation& sim, const CaseScript& script,
+                        const RunFacts& facts);
+
+}  // namespace polydem

@@ -1,0 +1,225 @@
+#include "simulation.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace polydem {
+namespace {
+
+// Bodies per block when summing forces: large enough to amortise a task, small enough that two
+// threads share a few hundred particles evenly.
+constexpr std::size_t kBodyGrain = 256;
+
+// The engine's defaults: the simple, obviously correct set.
+constexpr std::pair<StageKind, const char*> kDefaultStages[] = {
+    {StageKind::Broadphase, "brute_force"},
+    {StageKind::Narrowphase, "exhaustive"},
+    {StageKind::Force, "hooke"},
+    {StageKind::Integrator, "velocity_verlet"},
+};
+
+std::string fmt(double v) {
+  std::ostringstream out;
+  out.precision(4);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(const Registry& registry, TaskSystem& tasks) : registry_(registry), tasks_(tasks) {
+  warn = [](const std::string& message) { std::cerr << "polydem: warning: " << message << "\n"; };
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage) {
+  auto name_slot = [&]() -> std::string& {
+    for (auto& [kind, name] : names_)
+      if (kind == to_string(info.kind)) return name;
+    names_.emplace_back(to_string(info.kind), "");
+    return names_.back().second;
+  };
+  switch (info.kind) {
+    case StageKind::Broadphase: broadphase_ = stage_cast<Broadphase>(std::move(stage), info); name_slot() = info.name; break;
+    case StageKind::Narrowphase: narrowphase_ = stage_cast<Narrowphase>(std::move(stage), info); name_slot() = info.name; break;
+    case StageKind::Force: force_ = stage_cast<ForceLaw>(std::move(stage), info); name_slot() = info.name; break;
+    case StageKind::Integrator: integrator_ = stage_cast<Integrator>(std::move(stage), info); name_slot() = info.name; break;
+    case StageKind::Source:
+      sources_.push_back(stage_cast<Source>(std::move(stage), info));
+      names_.emplace_back("source", info.name);
+      // Sources act as soon as they are declared (as LAMMPS's create_atoms does), so that the
+      // particles they place exist, with forces, before the first step; later calls come once
+      // per step, for sources that pour over time.
+      sources_.back()->insert(world_);
+      break;
+    case StageKind::Boundary:
+      boundaries_.push_back(stage_cast<Boundary>(std::move(stage), info));
+      names_.emplace_back("boundary", info.name);
+      boundaries_.back()->create(world_);
+      break;
+    case StageKind::Probe:
+    case StageKind::Output:
+      observers_.push_back(stage_cast<Observer>(std::move(stage), info));
+      names_.emplace_back(to_string(info.kind), info.name);
+      break;
+  }
+}
+
+void Simulation::ensure_core_stages() {
+  for (const auto& [kind, name] : kDefaultStages) {
+    const bool missing = (kind == StageKind::Broadphase && !broadphase_) ||
+                         (kind == StageKind::Narrowphase && !narrowphase_) ||
+                         (kind == StageKind::Force && !force_) ||
+                         (kind == StageKind::Integrator && !integrator_);
+    if (!missing) continue;
+    const PluginInfo& info = registry_.get(kind, name);
+    add_stage(info, info.create(ParamSet::parse(info.params, {})));
+  }
+  world_.force_law = force_.get();
+}
+
+void Simulation::execute(CaseScript& script, RunMonitor* monitor) {
+  const long long total = script.total_steps();
+  for (Command& c : script.commands) execute(c, total, monitor);
+}
+
+void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor) {
+  switch (c.type) {
+    case CommandType::Timestep:
+      world_.dt = c.timestep;
+      checked_bodies_ = 0;
+      break;
+    case CommandType::Gravity: world_.gravity = c.gravity; break;
+    case CommandType::Stage:
+      try {
+        add_stage(*c.plugin, std::move(c.stage));
+      } catch (const CaseError&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw CaseError(c.where, std::string(describe(c.plugin->kind)) + " '" + c.plugin->name + "': " + e.what());
+      }
+      break;
+    case CommandType::Run: run(c.steps, total_steps, monitor); break;
+  }
+}
+
+void Simulation::check_timestep() {
+  if (checked_bodies_ == world_.bodies.size()) return;
+  checked_bodies_ = world_.bodies.size();
+  const double stable = force_->stable_timestep(world_);
+  if (world_.dt > stable && !warned_timestep_) {
+    warned_timestep_ = true;
+    warn("timestep " + fmt(world_.dt) + " s is above the stable estimate " + fmt(stable) +
+         " s of the force law for the lightest particle; the run may blow up: lower 'timestep' "
+         "or the contact stiffness");
+  }
+}
+
+void Simulation::run(long long steps, long long total_steps, RunMonitor* monitor) {
+  if (!(world_.dt > 0)) throw SimulationError("no time step set: add 'timestep DT' before 'run'");
+  ensure_core_stages();
+  check_timestep();
+  // Forces of the current state, without touching contact history, so that the first
+  // half-step of the integrator sees them (LAMMPS's setup does the same).
+  timers_.start();
+  world_.setup_pass = true;
+  compute_forces();
+  world_.setup_pass = false;
+  if (!observed_start_) {
+    observed_start_ = true;
+    for (auto& o : observers_) o->observe(world_);
+  }
+  timers_.lap(StagePart::Observe);
+  for (long long k = 0; k < steps; ++k) {
+    step();
+    ++steps_run_;
+    if (monitor) monitor->step_done(world_, steps_run_, total_steps);
+  }
+  check_state();
+}
+
+void Simulation::compute_forces() {
+  broadphase_->find_pairs(world_, tasks_, pairs_);
+  world_.contacts.update(pairs_);
+  timers_.lap(StagePart::Broadphase);
+  narrowphase_->detect(world_, tasks_);
+  timers_.lap(StagePart::Narrowphase);
+  force_->compute(world_, tasks_);
+  timers_.lap(StagePart::Force);
+  sum_forces();
+  timers_.lap(StagePart::Sum);
+}
+
+void Simulation::step() {
+  timers_.start();
+  integrator_->predict(world_, tasks_);
+  timers_.lap(StagePart::Predict);
+  for (auto& b : boundaries_) b->update(world_);
+  for (auto& s : sources_) s->insert(world_);
+  check_timestep();
+  timers_.lap(StagePart::Sources);
+  compute_forces();
+  integrator_->correct(world_, tasks_);
+  world_.time += world_.dt;
+  ++world_.step;
+  timers_.lap(StagePart::Correct);
+  if (world_.step % 100 == 0) check_state();
+  for (auto& o : observers_) o->observe(world_);
+  timers_.lap(StagePart::Observe);
+}
+
+void Simulation::sum_forces() {
+  ParticleStore& b = world_.bodies;
+  ContactTable& table = world_.contacts;
+  table.index_bodies(b.size());
+  const std::vector<Contact>& records = table.records();
+  const Vec2 g = world_.gravity;
+  tasks_.parallel_for(b.size(), kBodyGrain, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec2 f(0, 0);
+      double t = 0;
+      for (auto* bc = table.body_begin(i); bc != table.body_end(i); ++bc) {
+        const Contact& c = records[bc->contact];
+        if (!c.touching) continue;
+        if (bc->sign > 0) {
+          f += c.force;
+          t += c.torque_j;
+        } else {
+          f -= c.force;
+          t += c.torque_i;
+        }
+      }
+      if (!b.fixed(i)) f += b.mass[i] * g;
+      b.force[i] = f;
+      b.torque[i] = t;
+    }
+  });
+}
+
+void Simulation::check_state() const {
+  const ParticleStore& b = world_.bodies;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.fixed(i)) continue;
+    const char* what = nullptr;
+    if (!b.position[i].allFinite()) what = "position";
+    else if (!b.velocity[i].allFinite()) what = "velocity";
+    else if (!std::isfinite(b.angle[i])) what = "angle";
+    else if (!std::isfinite(b.omega[i])) what = "angular velocity";
+    if (!what) continue;
+    throw SimulationError("the run blew up: at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) +
+                          " s) particle " + std::to_string(b.id[i]) + " has a non-finite " + what +
+                          ". Usually the time step is too large for the contact stiffness (stable estimate " +
+                          fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
+                          " s) or particles were created deeply overlapping; lower 'timestep'.");
+  }
+}
+
+void Simulation::finish() {
+  for (auto& o : observers_) o->finish(world_);
+}
+
+std::vector<std::pair<std::string, std::string>> Simulation::pipeline() const { return names_; }
+
+}  // namespace polydem

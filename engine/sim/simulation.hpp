@@ -1,0 +1,88 @@
+#pragma once
+// The step loop: executes a case script's commands in order, and on `run N` advances the
+// pipeline of ARCHITECTURE.md section 1 N times, one timer per stage:
+//
+//   predict -> sources/walls -> broadphase -> narrowphase -> force law -> sum -> correct -> observe
+//
+// "sum" turns the per-contact forces into per-body totals, each body summing its own contacts in
+// canonical order: no locks, and the same bits for any number of threads.
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "../case/case_script.hpp"
+#include "../core/world.hpp"
+#include "../sched/task_system.hpp"
+#include "stage_timers.hpp"
+
+namespace polydem {
+
+// A run that cannot go on (non-finite state, a missing stage). The message says where and why.
+struct SimulationError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Told about progress after every step; may ask the run to stop early.
+class RunMonitor {
+ public:
+  virtual ~RunMonitor() = default;
+  virtual void step_done(const World& world, long long done, long long total) = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(const Registry& registry, TaskSystem& tasks);
+  ~Simulation();
+
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  TaskSystem& tasks() { return tasks_; }
+
+  // Executes every command of the script; `monitor` may be null.
+  void execute(CaseScript& script, RunMonitor* monitor);
+  // Executes one command (Stage commands hand their stage over).
+  void execute(Command& command, long long total_steps, RunMonitor* monitor);
+  // Advances `steps` steps (stages missing by then get their defaults).
+  void run(long long steps, long long total_steps, RunMonitor* monitor);
+  // Lets probes and outputs write their files; call once, at the end.
+  void finish();
+
+  const StageTimers& timers() const { return timers_; }
+  long long steps_run() const { return steps_run_; }
+  // Names of the plugins in use, by kind, for the summary.
+  std::vector<std::pair<std::string, std::string>> pipeline() const;
+
+  // Where warnings go (stderr by default).
+  std::function<void(const std::string&)> warn;
+
+ private:
+  void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage);
+  void ensure_core_stages();
+  void compute_forces();  // broadphase .. sum
+  void step();
+  void sum_forces();
+  void check_state() const;
+  void check_timestep();
+
+  const Registry& registry_;
+  TaskSystem& tasks_;
+  World world_;
+  StageTimers timers_;
+  long long steps_run_ = 0;
+
+  std::unique_ptr<Broadphase> broadphase_;
+  std::unique_ptr<Narrowphase> narrowphase_;
+  std::unique_ptr<ForceLaw> force_;
+  std::unique_ptr<Integrator> integrator_;
+  std::vector<std::unique_ptr<Source>> sources_;
+  std::vector<std::unique_ptr<Boundary>> boundaries_;
+  std::vector<std::unique_ptr<Observer>> observers_;
+  std::vector<std::pair<std::string, std::string>> names_;  // kind, plugin name
+  PairList pairs_;
+  std::size_t checked_bodies_ = 0;  // body count when the time step was last checked
+  bool warned_timestep_ = false;
+  bool observed_start_ = false;
+};
+
+}  // namespace polydem

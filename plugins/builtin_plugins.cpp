@@ -1,0 +1,27 @@
+// The one table of built-in plugins: one line per plugin, called explicitly. No static
+// constructors, which a static link can silently drop.
+#include "builtin_plugins.hpp"
+
+namespace polydem {
+
+void register_brute_force(Registry&);
+void register_exhaustive(Registry&);
+void register_hooke(Registry&);
+void register_velocity_verlet(Registry&);
+void register_fill_region(Registry&);
+void register_box(Registry&);
+void register_wall_force(Registry&);
+void register_thermo(Registry&);
+
+void register_builtin_plugins(Registry& registry) {
+  register_brute_force(registry);      // broadphase
+  register_exhaustive(registry);       // narrowphase
+  register_hooke(registry);            // force
+  register_velocity_verlet(registry);  // integrator
+  register_fill_region(registry);      // source
+  register_box(registry);              // boundary
+  register_wall_force(registry);       // probe
+  register_thermo(registry);           // output
+}
+
+}  // namespace polydem

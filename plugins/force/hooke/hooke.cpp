@@ -1,0 +1,100 @@
+#include "hooke.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/params.hpp"
+#include "core/world.hpp"
+#include "sched/task_system.hpp"
+
+namespace polydem {
+
+double clipped_restitution(double zeta) {
+  if (zeta <= 0) return 1;
+  return std::exp(-zeta * (M_PI - 2 * std::asin(zeta)) / std::sqrt(1 - zeta * zeta));
+}
+
+double damping_ratio_for_restitution(double e) {
+  const double e_min = std::exp(-2.0);  // the limit zeta -> 1
+  if (!(e > e_min) || e > 1)
+    throw ParamError("restitution", "'restitution' must be in (" + std::to_string(e_min) +
+                                        ", 1] for a clipped linear dashpot; for stronger damping give "
+                                        "'damping' (gamma_n, 1/s) instead");
+  if (e == 1) return 0;  // exactly undamped, so that energy is conserved
+  double lo = 0, hi = 1;  // clipped_restitution falls from 1 to e_min on [0, 1)
+  for (int k = 0; k < 200 && hi - lo > 1e-16; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (clipped_restitution(mid) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void HookeForce::compute(World& world, TaskSystem& tasks) {
+  const ParticleStore& b = world.bodies;
+  std::vector<Contact>& records = world.contacts.records();
+  const double dt = world.dt;
+  const bool update_history = !world.setup_pass;
+  tasks.parallel_for(records.size(), 256, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t k = begin; k < end; ++k) {
+      Contact& c = records[k];
+      if (!c.touching) {
+        c.force = Vec2(0, 0);
+        c.torque_i = c.torque_j = 0;
+        if (update_history) c.tangential_spring = Vec2(0, 0);  // the contact broke
+        continue;
+      }
+      const std::uint32_t i = c.i, j = c.j;
+      const Vec2& n = c.normal;
+      const double overlap = -c.distance;
+      const Vec2 ri = c.point - b.position[i];
+      const Vec2 rj = c.point - b.position[j];
+      const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
+      const double vn = v_rel.dot(n);
+      const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
+      const double cn = p_.gamma_n >= 0 ? p_.gamma_n * reduced_mass
+                                        : 2 * p_.damping_ratio * std::sqrt(p_.kn * reduced_mass);
+      const double fn = std::max(0.0, p_.kn * overlap - cn * vn);
+
+      const Vec2 vt = v_rel - vn * n;
+      Vec2 xi = c.tangential_spring;
+      // Keep the spring in the current tangent line, at its length, as the contact turns.
+      const double length = xi.norm();
+      xi -= xi.dot(n) * n;
+      const double projected = xi.norm();
+      xi = projected > 0 ? Vec2(xi * (length / projected)) : Vec2(0, 0);
+      if (update_history) xi += vt * dt;
+      const double ct = p_.tangential_damping ? cn : 0.0;
+      Vec2 ft = -p_.kt * xi - ct * vt;
+      const double cap = p_.friction * fn;
+      const double ft_norm = ft.norm();
+      if (ft_norm > cap) {
+        // Sliding: the force sits on the Coulomb cap and the spring is what produces it.
+        ft *= cap / ft_norm;
+        xi = p_.kt > 0 ? Vec2(-(ft + ct * vt) / p_.kt) : Vec2(0, 0);
+      }
+      if (update_history) c.tangential_spring = xi;
+      const Vec2 f = fn * n + ft;  // on j
+      c.force = f;
+      c.torque_j = cross(rj, f);
+      c.torque_i = -cross(ri, f);
+    }
+  });
+}
+
+double HookeForce::stable_timestep(const World& world) const {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < world.bodies.size(); ++i)
+    if (!world.bodies.fixed(i)) m_min = std::min(m_min, world.bodies.mass[i]);
+  return std::isfinite(m_min) ? 0.1 * M_PI * std::sqrt(m_min / p_.kn) : std::numeric_limits<double>::infinity();
+}
+
+double HookeForce::stored_energy(const World& world) const {
+  double e = 0;
+  for (const Contact& c : world.contacts.records()) {
+    if (!c.touching) continue;
+    e += 0.5 * p_.kn * c.distance * c.distance + 0.5 * p_.kt * c.tangential_spring.squaredNorm();
+  }
+  return e;
+}
+
+}  // namespace polydem

@@ -1,0 +1,40 @@
+#include "thermo.hpp"
+
+#include <sstream>
+
+#include "core/world.hpp"
+#include "io/atomic_file.hpp"
+
+namespace polydem {
+
+EnergyBudget energy_budget(const World& w) {
+  EnergyBudget e;
+  const ParticleStore& b = w.bodies;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.fixed(i)) continue;
+    e.kinetic += 0.5 * b.mass[i] * b.velocity[i].squaredNorm();
+    e.rotational += 0.5 * b.inertia[i] * b.omega[i] * b.omega[i];
+    e.gravitational -= b.mass[i] * w.gravity.dot(b.position[i]);
+  }
+  if (w.force_law) e.contact = w.force_law->stored_energy(w);
+  return e;
+}
+
+ThermoOutput::ThermoOutput(long long every, const std::string& file)
+    : every_(every),
+      csv_(file, "step,time,particles,contacts,kinetic_energy,rotational_energy,gravitational_energy,"
+                 "contact_energy,total_energy") {}
+
+void ThermoOutput::observe(const World& w) {
+  if (w.step % every_ != 0) return;
+  std::size_t touching = 0;
+  for (const Contact& c : w.contacts.records()) touching += c.touching;
+  const EnergyBudget e = energy_budget(w);
+  std::ostringstream row;
+  row << w.step << ',' << exact(w.time) << ',' << w.bodies.mobile_count() << ',' << touching << ','
+      << exact(e.kinetic) << ',' << exact(e.rotational) << ',' << exact(e.gravitational) << ','
+      << exact(e.contact) << ',' << exact(e.total());
+  csv_.write(w.output_dir, row.str());
+}
+
+}  // namespace polydem

@@ -1,0 +1,28 @@
+#pragma once
+// output thermo: one row of global quantities every `every` steps into thermo.csv, like LAMMPS's
+// thermo output: particle and contact counts and the energy budget (kinetic, rotational,
+// gravitational, stored in contact springs, and their total).
+#include "core/stages.hpp"
+#include "io/csv_series.hpp"
+
+namespace polydem {
+
+struct EnergyBudget {
+  double kinetic = 0, rotational = 0, gravitational = 0, contact = 0;
+  double total() const { return kinetic + rotational + gravitational + contact; }
+};
+// Gravitational energy is -m g.x, zero at the origin.
+EnergyBudget energy_budget(const World& world);
+
+class ThermoOutput final : public Output {
+ public:
+  ThermoOutput(long long every, const std::string& file);
+  void observe(const World& world) override;
+  void finish(const World&) override {}
+
+ private:
+  long long every_;
+  CsvSeries csv_;
+};
+
+}  // namespace polydem

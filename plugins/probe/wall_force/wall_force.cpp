@@ -1,0 +1,22 @@
+#include "wall_force.hpp"
+
+#include <sstream>
+
+#include "core/world.hpp"
+#include "io/atomic_file.hpp"
+
+namespace polydem {
+
+void WallForceProbe::observe(const World& w) {
+  if (w.step % every_ != 0) return;
+  const ParticleStore& b = w.bodies;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!b.fixed(i)) continue;
+    std::ostringstream row;
+    row << w.step << ',' << exact(w.time) << ',' << b.id[i] << ',' << exact(b.force[i].x()) << ','
+        << exact(b.force[i].y()) << ',' << exact(b.torque[i]);
+    csv_.write(w.output_dir, row.str());
+  }
+}
+
+}  // namespace polydem

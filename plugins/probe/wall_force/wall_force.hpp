@@ -1,0 +1,21 @@
+#pragma once
+// probe wall_force: the total force each fixed body (floor, wall) receives from the particles,
+// every `every` steps, to wall_force.csv. At rest the floor carries the weight of the pile.
+#include "core/stages.hpp"
+#include "io/csv_series.hpp"
+
+namespace polydem {
+
+class WallForceProbe final : public Probe {
+ public:
+  WallForceProbe(long long every, const std::string& file)
+      : every_(every), csv_(file, "step,time,wall,fx,fy,torque") {}
+  void observe(const World& world) override;
+  void finish(const World&) override {}
+
+ private:
+  long long every_;
+  CsvSeries csv_;
+};
+
+}  // namespace polydem

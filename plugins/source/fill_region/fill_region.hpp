@@ -1,0 +1,35 @@
+#pragma once
+// source fill_region: places `count` discs in a rectangle once, when its line is executed:
+// on a square lattice, or at random without overlap (with the walls and with each other).
+// Sizes are drawn from a list of radii with number fractions; everything is seeded.
+#include <vector>
+
+#include "core/rng.hpp"
+#include "core/stages.hpp"
+#include "core/types.hpp"
+
+namespace polydem {
+
+struct FillRegionParameters {
+  Vec2 lo{0, 0}, hi{1, 1};
+  long long count = 1;
+  std::vector<double> radii{0.01};
+  std::vector<double> fractions{1.0};
+  bool lattice = false;
+  double density = 2500;
+  Vec2 velocity{0, 0};
+  std::uint64_t seed = 1;
+};
+
+class FillRegion final : public Source {
+ public:
+  explicit FillRegion(const FillRegionParameters& p) : p_(p) {}
+  void insert(World& world) override;
+
+ private:
+  std::vector<double> draw_radii(Rng& rng) const;
+  FillRegionParameters p_;
+  bool done_ = false;
+};
+
+}  // namespace polydem

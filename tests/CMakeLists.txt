@@ -1,0 +1,28 @@
+# One GoogleTest program; the layout under tests/ mirrors engine/ and plugins/, one test file per
+# source file. Each test is its own CTest test (gtest_discover_tests).
+include(GoogleTest)
+
+add_executable(polydem_tests
+  support/case_run.cpp
+  core/test_params.cpp
+  core/test_shape_library.cpp
+  core/test_contact_table.cpp
+  core/test_registry.cpp
+  sched/test_thread_pool.cpp
+  case/test_case_reader.cpp
+  sim/test_determinism.cpp
+  io/test_run_report.cpp
+  app/test_cli.cpp
+  plugins/broadphase/brute_force/test_brute_force.cpp
+  plugins/force/hooke/test_hooke.cpp
+  plugins/source/fill_region/test_fill_region.cpp
+)
+target_include_directories(polydem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polydem_tests PRIVATE polydem_plugins GTest::gtest_main)
+target_compile_definitions(polydem_tests PRIVATE
+  POLYDEM_BINARY="$<TARGET_FILE:polydem>"
+  POLYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  POLYDEM_EXAMPLE_PLUGIN="$<TARGET_FILE:polydem_center_of_mass>"
+  POLYDEM_WRONG_ABI_PLUGIN="$<TARGET_FILE:polydem_center_of_mass_wrong_abi>")
+add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_mass_wrong_abi)
+gtest_discover_tests(polydem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,132 @@
+// The polydem program as a user meets it: --help, plugins, a run's files, and bad input that
+// must end with a message naming file, line and word and a non-zero exit, never a crash.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Result polydem(const std::string& args) {
+  const std::string command = std::string(POLYDEM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+std::string write_case(const std::string& dir, const std::string& text) {
+  const std::string path = dir + "/c.case";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, HelpAndVersion) {
+  Result r = polydem("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("polydem run CASE"), std::string::npos);
+  EXPECT_NE(r.output.find("--threads"), std::string::npos);
+  EXPECT_EQ(polydem("--version").status, 0);
+  EXPECT_EQ(polydem("").status, 2);
+  r = polydem("frobnicate");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos);
+}
+
+TEST(Cli, PluginsListsEveryKindWithParameters) {
+  Result r = polydem("plugins");
+  EXPECT_EQ(r.status, 0);
+  for (const char* text : {"broadphase", "narrowphase", "force", "integrator", "source", "boundary", "probe",
+                           "output", "brute_force", "hooke", "kn", "N/m^2", "default 1e5", "fill_region"})
+    EXPECT_NE(r.output.find(text), std::string::npos) << text;
+  r = polydem("plugins force");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output.find("brute_force"), std::string::npos);
+  EXPECT_EQ(polydem("plugins nonsense").status, 2);
+}
+
+TEST(Cli, RunWritesSummaryAndFinalCsv) {
+  const std::string dir = test::temp_dir("cli-run");
+  const std::string c = write_case(dir, R"(timestep 1e-4
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.2 ylo 0 yhi 0.3
+source fill_region xlo 0 xhi 0.2 ylo 0 yhi 0.2 count ${n} radii 0.005 seed 2
+output thermo every 50
+run 200
+)");
+  Result r = polydem("run " + c + " --threads 2 --out " + dir + "/out -var n 30 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string summary = slurp(dir + "/out/summary.json");
+  for (const char* key : {"\"particles\": 30", "\"steps\": 200", "\"threads\": 2", "\"wall_seconds\"",
+                          "\"particle_steps_per_second\"", "\"stage_seconds\"", "\"state_hash\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  const std::string final_csv = slurp(dir + "/out/final.csv");
+  EXPECT_EQ(std::count(final_csv.begin(), final_csv.end(), '\n'), 31);
+  const std::string thermo = slurp(dir + "/out/thermo.csv");
+  EXPECT_EQ(std::count(thermo.begin(), thermo.end(), '\n'), 1 + 5);  // header, steps 0..200 by 50
+}
+
+TEST(Cli, CaseErrorsNameFileLineAndWordAndExitOne) {
+  const std::string dir = test::temp_dir("cli-err");
+  const std::string c = write_case(dir, "timestep 1e-4\n\nforce hook kn 1e5\nrun 10\n");
+  Result r = polydem("run " + c + " --out " + dir + "/out");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(c + ":3:7: error: unknown force law 'hook'; available: hooke"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("^~~~"), std::string::npos) << r.output;
+  r = polydem("run " + dir + "/missing.case");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no such case file"), std::string::npos);
+}
+
+TEST(Cli, BadOptionsExitTwo) {
+  EXPECT_EQ(polydem("run").status, 2);
+  EXPECT_EQ(polydem("run a.case --threads zero").status, 2);
+  EXPECT_EQ(polydem("run a.case --threads").status, 2);
+  EXPECT_EQ(polydem("run a.case -var onlyname").status, 2);
+  EXPECT_EQ(polydem("run a.case --bogus").status, 2);
+}
+
+TEST(Cli, CheckReadsWithoutRunning) {
+  const std::string dir = test::temp_dir("cli-check");
+  const std::string c = write_case(dir, "timestep 1e-4\nrun 1000000000\n");
+  Result r = polydem("run " + c + " --check --out " + dir + "/out");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("1000000000 steps"), std::string::npos);
+  EXPECT_FALSE(std::ifstream(dir + "/out/summary.json").good());
+}
+
+TEST(Cli, ATimeStepAboveTheStableEstimateWarns) {
+  const std::string dir = test::temp_dir("cli-dt");
+  const std::string c = write_case(dir, R"(timestep 1e-3
+source fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 3 radii 0.01
+force hooke kn 1e9
+run 2
+)");
+  Result r = polydem("run " + c + " --out " + dir + "/out --quiet");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: timestep 0.001 s is above the stable estimate"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace polydem

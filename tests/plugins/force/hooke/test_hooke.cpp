@@ -1,0 +1,171 @@
+// The hooke force law and the velocity-Verlet integrator against analytic answers: free fall,
+// a disc bouncing on the floor, two discs head-on, energy conservation without damping, and a
+// disc that slides, then rolls, on a rough floor.
+#include "force/hooke/hooke.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/atomic_file.hpp"
+#include "output/thermo/thermo.hpp"
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+using test::add_disc;
+using test::run_case;
+
+// A case without particles or `run`: the stages and the clock, so a test adds bodies by hand.
+std::unique_ptr<test::CaseRun> setup(const std::string& force_line, double dt, const std::string& extra = "") {
+  return run_case("timestep " + exact(dt) + "\n" + extra + "\nforce " + force_line + "\n");
+}
+
+TEST(Hooke, ClippedRestitutionFormulaMatchesItsInverse) {
+  for (double e : {0.99, 0.9, 0.7, 0.5, 0.3, 0.2, 0.14}) {
+    const double zeta = damping_ratio_for_restitution(e);
+    EXPECT_NEAR(clipped_restitution(zeta), e, 1e-12) << "e = " << e;
+  }
+  EXPECT_DOUBLE_EQ(damping_ratio_for_restitution(1.0), 0.0);
+  EXPECT_THROW(damping_ratio_for_restitution(0.1), ParamError);  // below e^-2, out of reach
+}
+
+TEST(Hooke, FreeFallIsExact) {
+  auto run = setup("hooke", 1e-4, "gravity 0 -9.81");
+  World& w = run->world();
+  const std::size_t i = add_disc(w, 0.01, Vec2(0.1, 2.0), Vec2(0.3, 0.5));
+  run->sim->run(2000, 2000, nullptr);
+  const double t = w.time;
+  EXPECT_NEAR(t, 0.2, 1e-12);
+  EXPECT_NEAR(w.bodies.position[i].x(), 0.1 + 0.3 * t, 1e-12);
+  EXPECT_NEAR(w.bodies.position[i].y(), 2.0 + 0.5 * t - 0.5 * 9.81 * t * t, 1e-12);
+  EXPECT_NEAR(w.bodies.velocity[i].y(), 0.5 - 9.81 * t, 1e-12);
+}
+
+// Drops a disc onto a floor without gravity, so the rebound speed over the impact speed is the
+// restitution of one isolated collision; returns it.
+double measured_floor_restitution(double e, double dt) {
+  auto run = setup("hooke kn 1e6 restitution " + exact(e) + " friction 0", dt,
+                   "boundary box xlo -1 xhi 1 ylo 0 yhi 1 side_walls no");
+  World& w = run->world();
+  const std::size_t i = add_disc(w, 0.01, Vec2(0, 0.0101), Vec2(0, -1));
+  const long long steps = static_cast<long long>(0.02 / dt);  // contact lasts ~3 ms
+  run->sim->run(steps, steps, nullptr);
+  EXPECT_GT(w.bodies.position[i].y(), 0.0102) << "the disc must have left the floor";
+  return w.bodies.velocity[i].y() / 1.0;
+}
+
+TEST(Hooke, BounceOnTheFloorHasTheRequestedRestitution) {
+  for (double e : {0.9, 0.5, 0.2}) {
+    // ~2800 steps per contact: the integrator's O(dt) error in the damped rebound is ~1e-4.
+    EXPECT_NEAR(measured_floor_restitution(e, 1e-6), e, 1e-3 * e) << "e = " << e;
+  }
+}
+
+TEST(Hooke, BounceRestitutionConvergesWithTheTimeStep) {
+  // The error is first order (the damping sees the half-step velocity, and the contact ends
+  // between steps) with a sign that depends on where in a step the impact falls, so compare
+  // step sizes far apart: 90 and 2800 steps per contact (measured: 2.1e-3 and 1.0e-4).
+  const double coarse = std::abs(measured_floor_restitution(0.5, 3.2e-5) - 0.5);
+  const double fine = std::abs(measured_floor_restitution(0.5, 1e-6) - 0.5);
+  EXPECT_LT(fine, coarse / 5) << "coarse error " << coarse << ", fine error " << fine;
+}
+
+TEST(Hooke, TextbookRestitutionWouldBeWrongUnderClipping) {
+  // The reason the law inverts the clipped formula: the textbook one misses by far more than
+  // the integration error checked above.
+  const double zeta = damping_ratio_for_restitution(0.5);
+  const double textbook = std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta));
+  EXPECT_GT(std::abs(textbook - 0.5), 0.05);
+}
+
+TEST(Hooke, HeadOnCollisionOfUnequalDiscs) {
+  const double e = 0.7;
+  auto run = setup("hooke kn 1e6 restitution 0.7 friction 0.5", 1e-6);
+  World& w = run->world();
+  const std::size_t a = add_disc(w, 0.01, Vec2(-0.0101, 0), Vec2(1, 0));
+  const std::size_t b = add_disc(w, 0.02, Vec2(0.0201, 0), Vec2(-0.5, 0));
+  const double ma = w.bodies.mass[a], mb = w.bodies.mass[b];
+  run->sim->run(20000, 20000, nullptr);
+  ASSERT_TRUE(w.contacts.size() == 0 || !w.contacts.records()[0].touching) << "still in contact";
+  const double va = 1, vb = -0.5;
+  const double expect_a = (ma * va + mb * vb - mb * e * (va - vb)) / (ma + mb);
+  const double expect_b = (ma * va + mb * vb + ma * e * (va - vb)) / (ma + mb);
+  EXPECT_NEAR(w.bodies.velocity[a].x(), expect_a, 1e-3 * std::abs(expect_a));
+  EXPECT_NEAR(w.bodies.velocity[b].x(), expect_b, 1e-3 * std::abs(expect_b));
+  // Momentum is conserved to rounding: the two bodies get equal and opposite forces.
+  EXPECT_NEAR(ma * w.bodies.velocity[a].x() + mb * w.bodies.velocity[b].x(), ma * va + mb * vb, 1e-12);
+  EXPECT_EQ(w.bodies.velocity[a].y(), 0.0);
+  EXPECT_EQ(w.bodies.omega[a], 0.0);  // central collision: no spin
+}
+
+// Discs with random positions bouncing in a closed box under gravity, no damping, no friction:
+// the total energy (kinetic + gravitational + springs) is conserved up to the integrator's
+// O(dt^2) oscillation. Returns the largest relative deviation seen.
+double energy_drift(double dt, long long steps) {
+  auto run = run_case("timestep " + exact(dt) + R"(
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.1 ylo 0 yhi 0.2
+source fill_region xlo 0 xhi 0.1 ylo 0.0 yhi 0.1 count 40 radii 0.004,0.006 vx 0.2 vy -0.3 seed 3
+force hooke kn 1e5 restitution 1 friction 0
+)");
+  World& w = run->world();
+  run->sim->run(0, 0, nullptr);
+  const double e0 = energy_budget(w).total();
+  double worst = 0;
+  for (long long k = 0; k < steps; k += 100) {
+    run->sim->run(100, steps, nullptr);
+    worst = std::max(worst, std::abs(energy_budget(w).total() - e0) / std::abs(e0));
+  }
+  EXPECT_GT(w.contacts.size(), 0u);
+  return worst;
+}
+
+TEST(Hooke, EnergyIsConservedWithoutDampingOrFriction) {
+  const double coarse = energy_drift(2e-5, 20000);
+  const double fine = energy_drift(1e-5, 40000);
+  EXPECT_LT(coarse, 2e-3);
+  // Second order: halving the step divides the error by about four.
+  EXPECT_LT(fine, coarse / 2.5) << "coarse " << coarse << " fine " << fine;
+}
+
+TEST(Hooke, SlidingDiscStartsRollingAtTheAnalyticTimeAndSpeed) {
+  // A disc (I = m r^2 / 2) launched at v0 without spin slides with deceleration mu g while
+  // friction spins it up at 2 mu g / r; it rolls from t = v0 / (3 mu g) at 2 v0 / 3.
+  const double mu = 0.3, g = 9.81, v0 = 1.0, r = 0.01, kn = 1e7;
+  auto run = setup("hooke kn 1e7 restitution 0.5 friction 0.3", 1e-6,
+                   "gravity 0 -9.81\nboundary box xlo -1 xhi 2 ylo 0 yhi 1 side_walls no");
+  World& w = run->world();
+  const double m = 2500 * M_PI * r * r;
+  const std::size_t i = add_disc(w, r, Vec2(0, r - m * g / kn), Vec2(v0, 0));  // resting overlap
+  run->sim->run(50000, 50000, nullptr);  // t = 0.05 s, still sliding
+  EXPECT_NEAR(w.bodies.velocity[i].x(), v0 - mu * g * 0.05, 1e-3);
+  EXPECT_NEAR(w.bodies.omega[i] * -r, 2 * mu * g * 0.05, 1e-3);  // rolling to +x spins clockwise
+  run->sim->run(150000, 150000, nullptr);  // t = 0.2 s, rolling since 0.113 s
+  EXPECT_NEAR(w.bodies.velocity[i].x(), 2 * v0 / 3, 1e-3 * 2 * v0 / 3);
+  EXPECT_NEAR(-w.bodies.omega[i] * r, w.bodies.velocity[i].x(), 1e-3);
+}
+
+TEST(Hooke, NoForceWithoutOverlapAndNeverAttractive) {
+  auto run = setup("hooke kn 1e6 restitution 0.3", 1e-6);
+  World& w = run->world();
+  // Separating fast while barely overlapping: the damping term would pull; the law clips it.
+  add_disc(w, 0.01, Vec2(0, 0), Vec2(-5, 0));
+  add_disc(w, 0.01, Vec2(0.01999, 0), Vec2(5, 0));
+  add_disc(w, 0.01, Vec2(1, 0));
+  add_disc(w, 0.01, Vec2(1.0201, 0));  // a gap of 1e-4: no force
+  run->sim->run(0, 0, nullptr);
+  for (const Contact& c : w.contacts.records()) {
+    if (!c.touching) {
+      EXPECT_EQ(c.force, Vec2(0, 0));
+      continue;
+    }
+    EXPECT_GE(c.force.dot(c.normal), 0.0) << "pair " << c.i << "," << c.j;
+  }
+  EXPECT_EQ(w.bodies.force[2], Vec2(0, 0));
+  EXPECT_EQ(w.bodies.force[3], Vec2(0, 0));
+}
+
+}  // namespace
+}  // namespace polydem

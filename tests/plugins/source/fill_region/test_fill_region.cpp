@@ -1,0 +1,72 @@
+// fill_region places what it is asked: the count, inside the region, without overlaps (with
+// walls too), by the size fractions, the same for the same seed; and says so when it cannot.
+#include <gtest/gtest.h>
+
+#include "geom/disc_contacts.hpp"
+#include "io/run_report.hpp"
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+void expect_no_overlaps(const World& w) {
+  const ParticleStore& b = w.bodies;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    for (std::size_t j = i + 1; j < b.size(); ++j) {
+      const Shape& si = w.shapes[b.shape[i]];
+      const Shape& sj = w.shapes[b.shape[j]];
+      if (si.kind != ShapeKind::Disc && sj.kind != ShapeKind::Disc) continue;
+      const double gap = si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc
+                             ? disc_disc(b.position[i], si.radius, b.position[j], sj.radius).distance
+                         : si.kind == ShapeKind::Disc
+                             ? disc_polygon(b.position[i], si.radius, sj, b.position[j], b.angle[j]).distance
+                             : disc_polygon(b.position[j], sj.radius, si, b.position[i], b.angle[i]).distance;
+      ASSERT_GE(gap, 0.0) << "bodies " << i << " and " << j;
+    }
+}
+
+TEST(FillRegion, RandomPlacementWithinRegionWithoutOverlap) {
+  auto run = test::run_case(R"(timestep 1e-4
+boundary box xlo 0 xhi 0.2 ylo 0 yhi 0.3
+source fill_region xlo -0.05 xhi 0.25 ylo -0.02 yhi 0.2 count 400 radii 0.003,0.006 fractions 3,1 seed 4
+)");
+  const World& w = run->world();
+  EXPECT_EQ(w.bodies.mobile_count(), 400u);
+  int small = 0;
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+    if (w.bodies.fixed(i)) continue;
+    const double r = w.bodies.radius[i];
+    EXPECT_GE(w.bodies.position[i].x() - r, -0.05);
+    EXPECT_LE(w.bodies.position[i].y() + r, 0.2);
+    small += r == 0.003;
+  }
+  EXPECT_NEAR(small / 400.0, 0.75, 0.07);  // number fractions 3:1, binomial spread ~0.02
+  expect_no_overlaps(w);                  // also keeps clear of the walls the region overlaps
+}
+
+TEST(FillRegion, LatticeAndSeeds) {
+  const std::string text = "timestep 1e-4\nsource fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 16 radii 0.01 pattern lattice\n";
+  auto lattice = test::run_case(text);
+  EXPECT_EQ(lattice->world().bodies.mobile_count(), 16u);
+  EXPECT_DOUBLE_EQ(lattice->world().bodies.position[0].x(), 0.01);
+  expect_no_overlaps(lattice->world());
+  const std::string random = "timestep 1e-4\nsource fill_region xlo 0 xhi 1 ylo 0 yhi 1 count 50 seed ${s}\n";
+  auto a = test::run_case(random, 1, ".", {{"s", "1"}});
+  auto b = test::run_case(random, 1, ".", {{"s", "1"}});
+  auto c = test::run_case(random, 1, ".", {{"s", "2"}});
+  EXPECT_EQ(state_hash(a->world().bodies), state_hash(b->world().bodies));
+  EXPECT_NE(state_hash(a->world().bodies), state_hash(c->world().bodies));
+}
+
+TEST(FillRegion, TooManyDiscsIsAnErrorAtTheSourceLine) {
+  try {
+    test::run_case("timestep 1e-4\nsource fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 500 radii 0.01\n");
+    FAIL() << "expected an error";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(std::string(e.what()).find("placed only"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace polydem
