@@ -197,6 +197,7 @@ class Reader {
     for (std::size_t k = 2; k < words.size(); ++k) rest.push_back(words[k].text);
     // The word an error points at: a bad value, or the key itself when the key is the problem.
     auto word_for = [&](const ParamError& e) -> const Word* {
+      if (e.word >= 0 && static_cast<std::size_t>(e.word) + 2 < words.size()) return &words[e.word + 2];
       for (std::size_t k = 2; k < words.size(); k += 2)
         if (words[k].text == e.key) return e.at_value && k + 1 < words.size() ? &words[k + 1] : &words[k];
       return &words[1];
@@ -233,10 +234,11 @@ CaseScript read_case_text(const std::string& text, const std::string& name, cons
 }
 
 CaseScript read_case_file(const std::string& path, const Variables& cli, Registry& registry) {
+  struct stat st;
   std::ifstream in(path);
-  if (!in) {
+  if (!in || stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
     CaseLocation loc{path, 0, 0, "", ""};
-    throw CaseError(loc, exists(path) ? "cannot read the case file" : "no such case file");
+    throw CaseError(loc, !exists(path) ? "no such case file" : "cannot read the case file (not a regular readable file)");
   }
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);

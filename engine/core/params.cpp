@@ -98,7 +98,7 @@ ParamSet ParamSet::parse(const std::vector<ParamSpec>& specs, const std::vector<
     set.values_[s.name] = std::move(v);
   };
 
-  for (std::size_t k = 0; k < words.size(); k += 2) {
+  for (std::size_t k = 0; k < words.size(); k += 2) try {
     const ParamSpec* s = find(words[k]);
     if (!s) {
       std::string list;
@@ -111,6 +111,9 @@ ParamSet ParamSet::parse(const std::vector<ParamSpec>& specs, const std::vector<
       throw ParamError(s->name, "'" + s->name + "' needs a value (" + to_string(s->type) + ")", false);
     store(*s, words[k + 1]);
     set.given_[s->name] = true;
+  } catch (ParamError& e) {
+    if (e.word < 0) e.word = static_cast<int>(e.at_value ? k + 1 : k);
+    throw;
   }
   for (const auto& s : specs) {
     if (set.values_.count(s.name)) continue;

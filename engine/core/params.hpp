@@ -34,6 +34,7 @@ struct ParamError : std::runtime_error {
       : std::runtime_error(what), key(std::move(key_)), at_value(at_value_) {}
   std::string key;
   bool at_value;  // the value is wrong (else the key: unknown, repeated, without value)
+  int word = -1;  // index of the offending word in the parsed words, when known
 };
 
 // One word checked against one spec (type and bounds); throws ParamError.

@@ -26,6 +26,7 @@ std::size_t ParticleStore::add(const NewBody& b, const ShapeLibrary& shapes, dou
   flags.push_back(b.fixed ? kFixed : 0);
   id.push_back(b.fixed ? next_fixed_id_-- : static_cast<std::int64_t>(mobile_count_++));
   pour_time.push_back(time_now);
+  ++layout_version_;
   return position.size() - 1;
 }
 

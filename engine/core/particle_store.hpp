@@ -35,6 +35,8 @@ class ParticleStore {
   std::size_t size() const { return position.size(); }
   std::size_t mobile_count() const { return mobile_count_; }
   bool fixed(std::size_t i) const { return flags[i] & kFixed; }
+  // Changes whenever bodies are added or removed, so caches laid out per body know to rebuild.
+  std::uint64_t layout_version() const { return layout_version_; }
 
   // Hot state.
   std::vector<Vec2> position, velocity, force;
@@ -50,6 +52,7 @@ class ParticleStore {
 
  private:
   std::size_t mobile_count_ = 0;
+  std::uint64_t layout_version_ = 0;
   std::int64_t next_fixed_id_ = -1;
 };
 

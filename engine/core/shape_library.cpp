@@ -47,6 +47,7 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
   s.kind = ShapeKind::Polygon;
   s.area = 0.5 * twice_area;
   double j = 0;
+  double turning = 0;  // total exterior angle: one full turn for a simple convex outline
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2& a = corners[k];
     const Vec2& b = corners[(k + 1) % n];
@@ -55,11 +56,16 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
     if (!(cross(b - a, c - b) > 0))
       throw ShapeError("a polygon must be strictly convex (corner " + std::to_string((k + 1) % n) +
                        " turns the wrong way or repeats its neighbour)");
+    turning += std::atan2(cross(b - a, c - b), (b - a).dot(c - b));
     j += cross(a, b) * (a.squaredNorm() + a.dot(b) + b.squaredNorm());
     s.radius = std::max(s.radius, a.norm());
     const Vec2 edge = b - a;
     s.edge_normals.push_back(Vec2(edge.y(), -edge.x()).normalized());
   }
+  // Every turn to the left is not enough: a star (a pentagram) also turns left at every corner,
+  // but winds twice around its centre.
+  if (std::abs(turning - 2 * M_PI) > 1e-6)
+    throw ShapeError("a polygon's outline must go once around (this one crosses itself)");
   s.second_moment = j / 12.0;
   s.vertices = std::move(corners);
   return s;

@@ -1,0 +1,318 @@
+// The case reader: every error names file:line:column and the offending word (so an editor can
+// jump there), and the accepted language (comments, CRLF, variables, run totals, stage lines)
+// reads as documented in case/case_reader.hpp.
+#include "case/case_reader.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "builtin_plugins.hpp"
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+class CaseReader : public ::testing::Test {
+ protected:
+  CaseReader() { register_builtin_plugins(registry); }
+
+  CaseScript read(const std::string& text, const Variables& vars = {}) {
+    return read_case_text(text, "test.case", vars, registry);
+  }
+
+  // Reads `text`, which must fail, and checks where the error points and what it says.
+  CaseError expect_error(const std::string& text, int line, int column, const std::string& word,
+                         const std::vector<std::string>& message_parts, const Variables& vars = {}) {
+    try {
+      read(text, vars);
+    } catch (const CaseError& e) {
+      const std::string what = e.what();
+      const std::string position = "test.case:" + std::to_string(line) + ":" + std::to_string(column) + ":";
+      EXPECT_TRUE(contains(what, position)) << "expected " << position << " in:\n" << what;
+      EXPECT_TRUE(contains(what, word)) << "expected '" << word << "' in:\n" << what;
+      EXPECT_EQ(e.where().file, "test.case");
+      EXPECT_EQ(e.where().line, line) << what;
+      EXPECT_EQ(e.where().column, column) << what;
+      EXPECT_EQ(e.where().word, word) << what;
+      for (const std::string& part : message_parts)
+        EXPECT_TRUE(contains(e.message(), part)) << "expected '" << part << "' in the message:\n" << e.message();
+      return e;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a CaseError: " << e.what();
+      throw;
+    }
+    ADD_FAILURE() << "no error for:\n" << text;
+    return CaseError({}, "");
+  }
+
+  Registry registry;
+};
+
+// --- errors ------------------------------------------------------------------------------------
+
+TEST_F(CaseReader, UnknownCommandListsCommands) {
+  const CaseError e = expect_error("timestep 1e-5\n  frobnicate 3\n", 2, 3, "frobnicate",
+                                   {"unknown command 'frobnicate'", "variable, timestep, gravity, plugin, run",
+                                    "broadphase", "narrowphase", "force", "integrator", "source", "boundary",
+                                    "probe", "output"});
+  EXPECT_EQ(e.where().line_text, "  frobnicate 3");
+  // The line is printed with the word underlined, as a compiler does.
+  EXPECT_TRUE(contains(e.what(), "\n      frobnicate 3\n      ^" + std::string(9, '~'))) << e.what();
+}
+
+TEST_F(CaseReader, UnknownPluginListsAvailable) {
+  expect_error("force hook kn 1e5", 1, 7, "hook", {"unknown force law 'hook'", "available: hooke"});
+  expect_error("broadphase grid", 1, 12, "grid", {"available: brute_force"});
+}
+
+TEST_F(CaseReader, StageWithoutPluginName) {
+  expect_error("timestep 1e-5\n\nforce\n", 3, 1, "force", {"needs a plugin name", "available: hooke"});
+  expect_error("source   # nothing", 1, 1, "source", {"available: fill_region"});
+}
+
+TEST_F(CaseReader, BadParameterValuePointsAtTheValue) {
+  expect_error("force hooke kn -5", 1, 16, "-5", {"force law 'hooke'", "'kn' must be > 0"});
+  expect_error("force hooke friction lots", 1, 22, "lots", {"'friction' expects a finite number"});
+  expect_error("boundary box xhi 1 yhi 1 side_walls maybe", 1, 37, "maybe", {"'side_walls' expects yes or no"});
+}
+
+TEST_F(CaseReader, UnknownKeyPointsAtTheKey) {
+  expect_error("force hooke kn 1e5 stiffness 5", 1, 20, "stiffness",
+               {"unknown key 'stiffness'", "kn, kt, restitution, damping, tangential_damping, friction"});
+}
+
+TEST_F(CaseReader, KeyWithoutValuePointsAtTheKey) {
+  expect_error("force hooke kn", 1, 13, "kn", {"'kn' needs a value"});
+}
+
+TEST_F(CaseReader, RepeatedKeyPointsAtTheRepeat) {
+  // The first kn is valid; the error belongs under the second one.
+  expect_error("force hooke kn 1e5 kn 2e5", 1, 20, "kn", {"'kn' is given twice"});
+}
+
+TEST_F(CaseReader, MissingRequiredKeyPointsAtThePlugin) {
+  expect_error("boundary box xlo 0 yhi 1", 1, 10, "box", {"boundary 'box'", "missing required key 'xhi'"});
+}
+
+TEST_F(CaseReader, FactoryParamErrorPointsAtTheValue) {
+  // Two radii but one fraction: only the factory can see this; it throws ParamError("fractions").
+  const std::string line =
+      "source fill_region xlo 0 xhi 1 ylo 0 yhi 1 count 5 radii 0.01,0.02 fractions 1";
+  expect_error(line, 1, static_cast<int>(line.size()), "1",
+               {"source 'fill_region'", "'fractions' needs one value per radius (2)"});
+  // A combination error names the later key's value.
+  expect_error("force hooke restitution 0.5 damping 3", 1, 37, "3", {"either 'restitution' or 'damping'"});
+}
+
+TEST_F(CaseReader, FactoryErrorNamesTheKeyOnTheLine) {
+  // 'xlo' defaults to 0, so xhi -1 is below it: the error names xhi, which is on the line.
+  expect_error("boundary box xhi -1 yhi 1", 1, 18, "-1", {"'xhi' must be above 'xlo'"});
+}
+
+TEST_F(CaseReader, TimestepMustBePositiveNumber) {
+  expect_error("timestep 0", 1, 10, "0", {"'timestep' must be > 0"});
+  expect_error("timestep -1e-5", 1, 10, "-1e-5", {"must be > 0"});
+  expect_error("timestep fast", 1, 10, "fast", {"expects a finite number"});
+  expect_error("timestep 1e-5x", 1, 10, "1e-5x", {"expects a finite number"});
+  expect_error("timestep", 1, 1, "timestep", {"needs more words", "timestep DT"});
+}
+
+TEST_F(CaseReader, ExtraWordAfterTimestep) {
+  expect_error("timestep 1e-5 seconds", 1, 15, "seconds", {"unexpected word 'seconds'", "usage: timestep DT"});
+}
+
+TEST_F(CaseReader, GravityNeedsTwoNumbers) {
+  expect_error("gravity -9.81", 1, 1, "gravity", {"needs more words", "gravity GX GY"});
+  expect_error("gravity 0 -9.81 0", 1, 17, "0", {"unexpected word '0'"});
+  expect_error("gravity 0 down", 1, 11, "down", {"expects a finite number"});
+}
+
+TEST_F(CaseReader, RunNeedsNonNegativeWholeSteps) {
+  expect_error("timestep 1e-5\nrun 10.5", 2, 5, "10.5", {"expects a whole number"});
+  expect_error("timestep 1e-5\nrun -3", 2, 5, "-3", {"must be >= 0"});
+  expect_error("timestep 1e-5\nrun many", 2, 5, "many", {"expects a whole number"});
+  expect_error("timestep 1e-5\nrun", 2, 1, "run", {"needs more words"});
+}
+
+TEST_F(CaseReader, RunBeforeTimestep) {
+  expect_error("gravity 0 -9.81\nrun 100", 2, 1, "run", {"'run' before any 'timestep'"});
+}
+
+TEST_F(CaseReader, UndefinedVariableListsDefinedOnes) {
+  expect_error("variable alpha 1\nvariable beta 2\ntimestep ${dt}", 3, 10, "${dt}",
+               {"undefined variable 'dt'", "defined so far: alpha, beta, gamma"}, {{"gamma", "3"}});
+  expect_error("timestep ${dt}", 1, 10, "${dt}", {"defined so far: none"});
+}
+
+TEST_F(CaseReader, UnclosedVariable) {
+  expect_error("variable dt 1e-5\ntimestep ${dt", 2, 10, "${dt", {"unclosed '${'"});
+}
+
+TEST_F(CaseReader, InvalidVariableName) {
+  expect_error("variable 1st 5", 1, 10, "1st", {"'1st' is not a variable name"});
+  expect_error("variable a-b 5", 1, 10, "a-b", {"not a variable name"});
+  expect_error("variable ${x} 5", 1, 10, "${x}", {"not a variable name"});  // names are not substituted
+  expect_error("variable a", 1, 1, "variable", {"needs more words"});
+  expect_error("variable a 1 2", 1, 14, "2", {"unexpected word '2'"});
+}
+
+TEST_F(CaseReader, PluginWithoutLoad) {
+  expect_error("plugin /some/lib.so", 1, 8, "/some/lib.so", {"expected 'plugin load PATH'"});
+  expect_error("plugin", 1, 1, "plugin", {"expected 'plugin load PATH'"});
+  expect_error("plugin load", 1, 1, "plugin", {"needs more words"});
+}
+
+TEST_F(CaseReader, PluginLoadOfMissingFile) {
+  expect_error("plugin load /nonexistent.so", 1, 13, "/nonexistent.so", {"/nonexistent.so", "does not exist"});
+}
+
+TEST_F(CaseReader, ErrorOnLaterLineStopsBeforeAnythingRuns) {
+  // A bad line 3 is reported even though line 2 is a run: the whole file is checked first.
+  expect_error("timestep 1e-5\nrun 10\nforce hooke kn 0\n", 3, 16, "0", {"must be > 0"});
+}
+
+TEST_F(CaseReader, CrlfErrorDoesNotIncludeTheCarriageReturn) {
+  const CaseError e = expect_error("timestep 1e-5 x\r\n", 1, 15, "x", {"unexpected word 'x'"});
+  EXPECT_EQ(e.where().line_text, "timestep 1e-5 x");
+}
+
+// --- accepted input ----------------------------------------------------------------------------
+
+TEST_F(CaseReader, CommentsAndBlankLinesIgnored) {
+  const CaseScript s = read("# a case\n\n   \n\t\ntimestep 1e-5   # the step\n# run 99\nrun 10#ten\n");
+  ASSERT_EQ(s.commands.size(), 2u);
+  EXPECT_EQ(s.commands[0].type, CommandType::Timestep);
+  EXPECT_DOUBLE_EQ(s.commands[0].timestep, 1e-5);
+  EXPECT_EQ(s.commands[0].where.line, 5);
+  EXPECT_EQ(s.commands[0].where.column, 1);
+  EXPECT_EQ(s.commands[1].type, CommandType::Run);
+  EXPECT_EQ(s.commands[1].steps, 10);
+  EXPECT_EQ(s.commands[1].where.line, 7);
+  EXPECT_EQ(s.path, "test.case");
+}
+
+TEST_F(CaseReader, EmptyText) {
+  const CaseScript s = read("");
+  EXPECT_TRUE(s.commands.empty());
+  EXPECT_EQ(s.total_steps(), 0);
+}
+
+TEST_F(CaseReader, CrlfLineEndsAccepted) {
+  const CaseScript s = read("timestep 2e-5\r\ngravity 0 -9.81\r\n\r\nforce hooke kn 1e5\r\nrun 5\r\n");
+  ASSERT_EQ(s.commands.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.commands[0].timestep, 2e-5);
+  EXPECT_DOUBLE_EQ(s.commands[1].gravity.y(), -9.81);
+  EXPECT_EQ(s.commands[2].type, CommandType::Stage);
+  EXPECT_EQ(s.commands[3].steps, 5);
+}
+
+TEST_F(CaseReader, GravityAndTimestepValues) {
+  const CaseScript s = read("gravity 1.5 -9.81\ntimestep 3e-6\n");
+  ASSERT_EQ(s.commands.size(), 2u);
+  EXPECT_EQ(s.commands[0].type, CommandType::Gravity);
+  EXPECT_DOUBLE_EQ(s.commands[0].gravity.x(), 1.5);
+  EXPECT_DOUBLE_EQ(s.commands[0].gravity.y(), -9.81);
+  EXPECT_DOUBLE_EQ(s.commands[1].timestep, 3e-6);
+}
+
+TEST_F(CaseReader, VariablesSubstituted) {
+  const CaseScript s = read(
+      "variable dt 2e-5\nvariable n 7\nvariable k 3e5\nvariable big 1${n}\n"
+      "timestep ${dt}\nforce hooke kn ${k}\nrun ${n}\nrun ${big}\nrun ${n}${n}\n");
+  ASSERT_EQ(s.commands.size(), 5u);
+  EXPECT_DOUBLE_EQ(s.commands[0].timestep, 2e-5);
+  EXPECT_EQ(s.commands[2].steps, 7);
+  EXPECT_EQ(s.commands[3].steps, 17);  // a variable inside a word, defined from another
+  EXPECT_EQ(s.commands[4].steps, 77);
+  EXPECT_EQ(s.variables.at("big"), "17");
+  // A variable line may redefine a name; later lines see the new value.
+  const CaseScript t = read("variable n 3\ntimestep 1e-5\nrun ${n}\nvariable n 4\nrun ${n}\n");
+  EXPECT_EQ(t.commands[1].steps, 3);
+  EXPECT_EQ(t.commands[2].steps, 4);
+  EXPECT_EQ(t.variables.at("n"), "4");
+}
+
+TEST_F(CaseReader, CommandLineVariablesWin) {
+  const CaseScript s = read("variable dt 2e-5\nvariable steps 10\ntimestep ${dt}\nrun ${steps}\n",
+                            {{"dt", "4e-5"}, {"seed", "3"}});
+  ASSERT_EQ(s.commands.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.commands[0].timestep, 4e-5);
+  EXPECT_EQ(s.commands[1].steps, 10);
+  // The final table holds both: file values where the command line is silent, else the command line.
+  const std::map<std::string, std::string> expected = {{"dt", "4e-5"}, {"steps", "10"}, {"seed", "3"}};
+  EXPECT_EQ(s.variables, expected);
+}
+
+TEST_F(CaseReader, TotalStepsSumsRuns) {
+  const CaseScript s = read("timestep 1e-5\nrun 10\ngravity 0 -1\nrun 0\nrun 250\nrun 40\n");
+  EXPECT_EQ(s.total_steps(), 300);
+}
+
+TEST_F(CaseReader, StageCommandsCarryTheirPlugin) {
+  const CaseScript s = read(
+      "timestep 1e-5\nforce hooke kn 2e5 friction 0.3\n"
+      "source fill_region xlo 0 xhi 1 ylo 0 yhi 1 count 4 radii 0.01,0.02 fractions 1,3\n"
+      "output thermo every 10\noutput thermo every 20 file b.csv\n");
+  ASSERT_EQ(s.commands.size(), 5u);
+  const StageKind kinds[] = {StageKind::Force, StageKind::Source, StageKind::Output, StageKind::Output};
+  const char* names[] = {"hooke", "fill_region", "thermo", "thermo"};
+  for (int k = 0; k < 4; ++k) {
+    const Command& c = s.commands[k + 1];
+    SCOPED_TRACE(names[k]);
+    EXPECT_EQ(c.type, CommandType::Stage);
+    EXPECT_EQ(c.plugin, &registry.get(kinds[k], names[k]));
+    EXPECT_NE(c.stage, nullptr);  // built while reading
+    EXPECT_EQ(c.where.line, k + 2);
+    EXPECT_EQ(c.where.column, 1);
+  }
+}
+
+TEST_F(CaseReader, ReadCaseFileMissingPath) {
+  const std::string path = "/nonexistent/dir/heap.case";
+  try {
+    read_case_file(path, {}, registry);
+    ADD_FAILURE() << "no error";
+  } catch (const CaseError& e) {
+    EXPECT_TRUE(contains(e.what(), path)) << e.what();
+    EXPECT_TRUE(contains(e.what(), "no such case file")) << e.what();
+    EXPECT_EQ(e.where().file, path);
+  }
+}
+
+TEST_F(CaseReader, ReadCaseFileOfADirectory) {
+  // std::ifstream opens a directory without error on Linux; the reader must still refuse it.
+  const std::string dir = test::temp_dir("case-dir");
+  try {
+    read_case_file(dir, {}, registry);
+    ADD_FAILURE() << "a directory was read as a case file";
+  } catch (const CaseError& e) {
+    EXPECT_TRUE(contains(e.what(), dir)) << e.what();
+    EXPECT_TRUE(contains(e.what(), "cannot read the case file")) << e.what();
+  }
+}
+
+TEST_F(CaseReader, ReadCaseFileNamesTheFileAndResolvesPluginsBesideIt) {
+  // A relative `plugin load` path that does not exist from the current directory is looked up
+  // next to the case file.
+  const std::string dir = test::temp_dir("case-file");
+  const std::string lib_name = "libcase_reader_test_plugin.so";
+  ASSERT_EQ(symlink(POLYDEM_EXAMPLE_PLUGIN, (dir + "/" + lib_name).c_str()), 0);
+  const std::string path = dir + "/fall.case";
+  std::ofstream(path) << "plugin load " << lib_name << "\ntimestep 1e-5\noutput center_of_mass every 5\nrun 1 2\n";
+  try {
+    read_case_file(path, {}, registry);
+    ADD_FAILURE() << "no error for the extra word on line 4";
+  } catch (const CaseError& e) {
+    EXPECT_TRUE(contains(e.what(), path + ":4:7:")) << e.what();
+  }
+  const PluginInfo* p = registry.find(StageKind::Output, "center_of_mass");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->origin, dir + "/" + lib_name);
+}
+
+}  // namespace
+}  // namespace polydem

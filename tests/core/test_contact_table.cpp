@@ -1,0 +1,219 @@
+// ContactTable: history survives for pairs that stay, new pairs start fresh, records stay in
+// canonical (i, j) order, and the per-body index lists each body's contacts in that order.
+#include "core/contact_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
+namespace polydem {
+namespace {
+
+PairList pairs(std::initializer_list<std::pair<std::uint32_t, std::uint32_t>> list) {
+  PairList out;
+  for (auto [i, j] : list) out.push_back({i, j});
+  return out;
+}
+
+// Marks a record with history a fresh one cannot have.
+void stamp(Contact& c, double v) {
+  c.tangential_spring = Vec2(v, -v);
+  c.old_area = 10 * v;
+  c.feature_i = static_cast<std::int32_t>(v);
+  c.touching = true;
+  c.force = Vec2(v, 2 * v);
+}
+
+void expect_fresh(const Contact& c) {
+  EXPECT_EQ(c.tangential_spring, Vec2(0, 0)) << c.i << "," << c.j;
+  EXPECT_EQ(c.old_area, 0) << c.i << "," << c.j;
+  EXPECT_EQ(c.feature_i, -1);
+  EXPECT_EQ(c.feature_j, -1);
+  EXPECT_FALSE(c.touching);
+}
+
+void expect_pairs(const ContactTable& t, const PairList& expected) {
+  ASSERT_EQ(t.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(t.records()[k].i, expected[k].i) << "record " << k;
+    EXPECT_EQ(t.records()[k].j, expected[k].j) << "record " << k;
+  }
+}
+
+TEST(ContactTable, StartsEmptyAndFillsFresh) {
+  ContactTable t;
+  EXPECT_EQ(t.size(), 0u);
+  const PairList p = pairs({{0, 1}, {0, 3}, {2, 3}});
+  t.update(p);
+  expect_pairs(t, p);
+  for (const Contact& c : t.records()) expect_fresh(c);
+}
+
+TEST(ContactTable, KeepsHistoryOfPairsThatRemain) {
+  ContactTable t;
+  t.update(pairs({{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
+  for (Contact& c : t.records()) stamp(c, 1 + c.i * 10 + c.j);
+
+  // (0,3) and (2,3) leave, (0,2) and (3,4) arrive; (0,1) and (1,2) stay.
+  const PairList next = pairs({{0, 1}, {0, 2}, {1, 2}, {3, 4}});
+  t.update(next);
+  expect_pairs(t, next);
+  const auto& r = t.records();
+  EXPECT_EQ(r[0].tangential_spring, Vec2(2, -2));  // (0,1): 1 + 0 + 1
+  EXPECT_EQ(r[0].old_area, 20);
+  EXPECT_EQ(r[0].feature_i, 2);
+  EXPECT_EQ(r[2].tangential_spring, Vec2(13, -13));  // (1,2): 1 + 10 + 2
+  EXPECT_EQ(r[2].old_area, 130);
+  expect_fresh(r[1]);
+  expect_fresh(r[3]);
+}
+
+TEST(ContactTable, DroppedPairComingBackStartsFresh) {
+  ContactTable t;
+  t.update(pairs({{0, 1}}));
+  stamp(t.records()[0], 5);
+  t.update(pairs({}));
+  EXPECT_EQ(t.size(), 0u);
+  t.update(pairs({{0, 1}}));
+  ASSERT_EQ(t.size(), 1u);
+  expect_fresh(t.records()[0]);
+}
+
+TEST(ContactTable, SamePairsKeepEverything) {
+  ContactTable t;
+  const PairList p = pairs({{1, 2}, {1, 5}, {4, 9}});
+  t.update(p);
+  for (Contact& c : t.records()) stamp(c, c.j);
+  t.update(p);
+  t.update(p);
+  expect_pairs(t, p);
+  for (const Contact& c : t.records()) {
+    EXPECT_EQ(c.tangential_spring, Vec2(double(c.j), -double(c.j)));
+    EXPECT_EQ(c.old_area, 10.0 * c.j);
+  }
+}
+
+TEST(ContactTable, SameFirstBodyDifferentSecond) {
+  // Ordering by (i, j): (2,7) must not be mistaken for (2,5) while merging.
+  ContactTable t;
+  t.update(pairs({{2, 5}, {2, 7}, {3, 4}}));
+  for (Contact& c : t.records()) stamp(c, c.j);
+  t.update(pairs({{2, 6}, {2, 7}, {3, 5}}));
+  const auto& r = t.records();
+  ASSERT_EQ(r.size(), 3u);
+  expect_fresh(r[0]);
+  EXPECT_EQ(r[1].old_area, 70);
+  expect_fresh(r[2]);
+}
+
+TEST(ContactTable, IndexBodiesCanonicalOrderAndSigns) {
+  ContactTable t;
+  t.update(pairs({{0, 1}, {0, 2}, {1, 2}, {1, 4}, {2, 3}}));
+  t.index_bodies(6);  // body 5 has no contacts
+  using BC = ContactTable::BodyContact;
+  auto list = [&](std::size_t b) { return std::vector<BC>(t.body_begin(b), t.body_end(b)); };
+  auto same = [](const std::vector<BC>& got, const std::vector<std::pair<std::uint32_t, int>>& want) {
+    if (got.size() != want.size()) return false;
+    for (std::size_t k = 0; k < got.size(); ++k)
+      if (got[k].contact != want[k].first || got[k].sign != want[k].second) return false;
+    return true;
+  };
+  EXPECT_TRUE(same(list(0), {{0, -1}, {1, -1}}));
+  EXPECT_TRUE(same(list(1), {{0, +1}, {2, -1}, {3, -1}}));
+  EXPECT_TRUE(same(list(2), {{1, +1}, {2, +1}, {4, -1}}));
+  EXPECT_TRUE(same(list(3), {{4, +1}}));
+  EXPECT_TRUE(same(list(4), {{3, +1}}));
+  EXPECT_TRUE(list(5).empty());
+}
+
+TEST(ContactTable, IndexBodiesAfterShrinking) {
+  // The index is rebuilt, not appended to: stale entries from a larger table must go.
+  ContactTable t;
+  t.update(pairs({{0, 1}, {0, 2}, {1, 2}}));
+  t.index_bodies(3);
+  t.update(pairs({{1, 2}}));
+  t.index_bodies(3);
+  EXPECT_EQ(t.body_begin(0), t.body_end(0));
+  ASSERT_EQ(t.body_end(1) - t.body_begin(1), 1);
+  EXPECT_EQ(t.body_begin(1)->contact, 0u);
+  EXPECT_EQ(t.body_begin(1)->sign, -1);
+  ASSERT_EQ(t.body_end(2) - t.body_begin(2), 1);
+  EXPECT_EQ(t.body_begin(2)->sign, +1);
+}
+
+// Many random updates against a std::map model: same pairs in the same order, same history,
+// and a per-body index that matches a brute-force scan.
+TEST(ContactTable, RandomUpdatesMatchAMapModel) {
+  constexpr std::uint32_t kBodies = 25;
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> unit(0, 1);
+  struct History {
+    Vec2 spring;
+    double area;
+  };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, History> model;
+  ContactTable t;
+  double next_stamp = 1;
+
+  for (int round = 0; round < 300; ++round) {
+    // Each pair is present with a probability that drifts, so the table grows and shrinks,
+    // and most pairs of the last round stay (as they do between steps).
+    const double keep = 0.8 + 0.2 * unit(rng), add = 0.05 + 0.2 * unit(rng) * (round % 7 == 0 ? 3 : 1);
+    PairList next;
+    for (std::uint32_t i = 0; i < kBodies; ++i)
+      for (std::uint32_t j = i + 1; j < kBodies; ++j) {
+        const bool was = model.count({i, j}) != 0;
+        if (unit(rng) < (was ? keep : add)) next.push_back({i, j});
+      }
+    if (round % 50 == 49) next.clear();  // now and then, everything leaves at once
+
+    std::map<std::pair<std::uint32_t, std::uint32_t>, History> updated;
+    for (const Pair& p : next) {
+      auto it = model.find({p.i, p.j});
+      updated[{p.i, p.j}] = it != model.end() ? it->second : History{Vec2(0, 0), 0.0};
+    }
+    model.swap(updated);
+    t.update(next);
+
+    ASSERT_EQ(t.size(), model.size()) << "round " << round;
+    std::size_t k = 0;
+    for (const auto& [key, h] : model) {
+      const Contact& c = t.records()[k++];
+      ASSERT_EQ(c.i, key.first) << "round " << round;
+      ASSERT_EQ(c.j, key.second) << "round " << round;
+      ASSERT_EQ(c.tangential_spring, h.spring) << "round " << round << " pair " << c.i << "," << c.j;
+      ASSERT_EQ(c.old_area, h.area) << "round " << round << " pair " << c.i << "," << c.j;
+    }
+
+    // A force law writes new history into some records.
+    k = 0;
+    for (auto& [key, h] : model) {
+      Contact& c = t.records()[k++];
+      if (unit(rng) < 0.5) {
+        h = {Vec2(next_stamp, -next_stamp), 2 * next_stamp};
+        c.tangential_spring = h.spring;
+        c.old_area = h.area;
+        next_stamp += 1;
+      }
+    }
+
+    t.index_bodies(kBodies);
+    for (std::uint32_t b = 0; b < kBodies; ++b) {
+      std::vector<std::pair<std::uint32_t, int>> expected;
+      for (std::uint32_t m = 0; m < t.size(); ++m) {
+        if (t.records()[m].i == b) expected.push_back({m, -1});
+        if (t.records()[m].j == b) expected.push_back({m, +1});
+      }
+      std::vector<std::pair<std::uint32_t, int>> got;
+      for (auto* bc = t.body_begin(b); bc != t.body_end(b); ++bc) got.push_back({bc->contact, bc->sign});
+      ASSERT_EQ(got, expected) << "round " << round << " body " << b;
+    }
+  }
+  EXPECT_GT(next_stamp, 1000);  // the rounds really carried history
+}
+
+}  // namespace
+}  // namespace polydem
