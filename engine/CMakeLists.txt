@@ -6,11 +6,14 @@ add_library(polydem_engine SHARED
   core/registry.cpp
   core/contact_table.cpp
   core/shape_library.cpp
+  core/posed_corners.cpp
   sched/thread_pool.cpp
   case/case_error.cpp
   case/case_reader.cpp
   geom/bounding_box.cpp
   geom/disc_contacts.cpp
+  geom/polygon_distance.cpp
+  geom/shape_generator.cpp
   sim/simulation.cpp
   io/atomic_file.cpp
   io/run_report.cpp

@@ -3,6 +3,7 @@ add_library(polydem_plugins STATIC
   builtin_plugins.cpp
   broadphase/brute_force/brute_force.cpp      broadphase/brute_force/register.cpp
   narrowphase/exhaustive/exhaustive.cpp       narrowphase/exhaustive/register.cpp
+  narrowphase/closest_feature/closest_feature.cpp narrowphase/closest_feature/register.cpp
   force/hooke/hooke.cpp                       force/hooke/register.cpp
   integrator/velocity_verlet/velocity_verlet.cpp integrator/velocity_verlet/register.cpp
   source/fill_region/fill_region.cpp          source/fill_region/register.cpp

@@ -6,6 +6,7 @@ namespace polydem {
 
 void register_brute_force(Registry&);
 void register_exhaustive(Registry&);
+void register_closest_feature(Registry&);
 void register_hooke(Registry&);
 void register_velocity_verlet(Registry&);
 void register_fill_region(Registry&);
@@ -16,6 +17,7 @@ void register_thermo(Registry&);
 void register_builtin_plugins(Registry& registry) {
   register_brute_force(registry);      // broadphase
   register_exhaustive(registry);       // narrowphase
+  register_closest_feature(registry);  // narrowphase
   register_hooke(registry);            // force
   register_velocity_verlet(registry);  // integrator
   register_fill_region(registry);      // source

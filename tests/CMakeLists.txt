@@ -12,6 +12,7 @@ add_executable(polydem_tests
   case/test_case_reader.cpp
   sim/test_determinism.cpp
   io/test_run_report.cpp
+  geom/test_polygon_distance.cpp
   app/test_cli.cpp
   plugins/broadphase/brute_force/test_brute_force.cpp
   plugins/force/hooke/test_hooke.cpp

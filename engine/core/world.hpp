@@ -5,6 +5,7 @@
 
 #include "contact_table.hpp"
 #include "particle_store.hpp"
+#include "posed_corners.hpp"
 #include "shape_library.hpp"
 
 namespace polydem {
@@ -13,6 +14,7 @@ struct World {
   ShapeLibrary shapes;
   ParticleStore bodies;
   ContactTable contacts;
+  PosedCorners corners;  // world-frame polygon corners, refreshed before each broadphase
   Vec2 gravity{0, 0};
   double dt = 0;             // s; 0 until the case sets `timestep`
   double time = 0;           // s

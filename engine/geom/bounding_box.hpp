@@ -20,7 +20,7 @@ inline bool overlap(const Box& a, const Box& b) {
 
 Box bounding_box(const Shape& shape, const Vec2& position, double angle);
 
-// One box per body, in store order.
+// One box per body, in store order; polygons from world.corners, which must be current.
 void compute_boxes(const World& world, TaskSystem& tasks, std::vector<Box>& boxes);
 
 }  // namespace polydem

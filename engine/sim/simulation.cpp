@@ -141,6 +141,7 @@ void Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
 }
 
 void Simulation::compute_forces() {
+  world_.corners.update(world_, tasks_);
   broadphase_->find_pairs(world_, tasks_, pairs_);
   world_.contacts.update(pairs_);
   timers_.lap(StagePart::Broadphase);

@@ -1,6 +1,7 @@
 #pragma once
 // narrowphase exhaustive: the contact geometry of every candidate pair by checking every
-// feature (each polygon edge against the disc): the obviously correct reference.
+// feature: separating axes over all edge normals, then every corner against every edge. The
+// obviously correct reference for closest_feature.
 #include "core/stages.hpp"
 
 namespace polydem {

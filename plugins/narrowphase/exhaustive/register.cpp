@@ -5,7 +5,7 @@ namespace polydem {
 
 void register_exhaustive(Registry& registry) {
   registry.add({StageKind::Narrowphase, "exhaustive",
-                "exact contact geometry by checking every feature of both bodies (discs, disc-polygon)",
+                "contact geometry by checking every feature (all edge normals, every corner against every edge): the reference",
                 {},
                 [](const ParamSet&) { return std::make_unique<ExhaustiveNarrowphase>(); }});
 }

@@ -23,6 +23,7 @@ TEST(BruteForce, FindsExactlyTheOverlappingBoxes) {
   for (int k = 0; k < 400; ++k) test::add_disc(w, rng.uniform(0.005, 0.02), Vec2(rng.uniform(-1, 1), rng.uniform(-0.02, 0.5)));
   for (unsigned threads : {1u, 3u}) {
     ThreadPoolTaskSystem tasks(threads);
+    w.corners.update(w, tasks);
     BruteForceBroadphase broadphase;
     PairList pairs;
     broadphase.find_pairs(w, tasks, pairs);

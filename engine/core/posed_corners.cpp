@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "../core/world.hpp"
+#include "world.hpp"
 #include "../sched/task_system.hpp"
 
 namespace polydem {

@@ -4,7 +4,7 @@
 // law, instead of each rotating the same corners again. Discs have no corners.
 #include <vector>
 
-#include "../core/types.hpp"
+#include "types.hpp"
 
 namespace polydem {
 
