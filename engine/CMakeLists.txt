@@ -14,6 +14,7 @@ add_library(polydem_engine SHARED
   geom/disc_contacts.cpp
   geom/polygon_distance.cpp
   geom/shape_generator.cpp
+  geom/polygon_overlap.cpp
   sim/simulation.cpp
   io/atomic_file.cpp
   io/run_report.cpp

@@ -1,3 +1,9 @@
+# CGAL's exact intersection lives in this one file: its Boolean operations are slow to compile,
+# and its flags (-frounding-math) stay off the rest of the engine.
+add_library(polydem_cgal_overlap OBJECT force/overlap_area_cgal/cgal_overlap.cpp)
+target_include_directories(polydem_cgal_overlap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polydem_cgal_overlap PRIVATE polydem_engine CGAL::CGAL)
+
 # Built-in plugins, one folder per plugin (<kind>/<name>/), registered by builtin_plugins.cpp.
 add_library(polydem_plugins STATIC
   builtin_plugins.cpp
@@ -5,14 +11,17 @@ add_library(polydem_plugins STATIC
   narrowphase/exhaustive/exhaustive.cpp       narrowphase/exhaustive/register.cpp
   narrowphase/closest_feature/closest_feature.cpp narrowphase/closest_feature/register.cpp
   force/hooke/hooke.cpp                       force/hooke/register.cpp
+  force/overlap_area/overlap_area.cpp         force/overlap_area/register.cpp
+  force/overlap_area_cgal/overlap_area_cgal.cpp
   integrator/velocity_verlet/velocity_verlet.cpp integrator/velocity_verlet/register.cpp
   source/fill_region/fill_region.cpp          source/fill_region/register.cpp
+  source/common/shape_recipe.cpp
   boundary/box/box.cpp                        boundary/box/register.cpp
   probe/wall_force/wall_force.cpp             probe/wall_force/register.cpp
   output/thermo/thermo.cpp                    output/thermo/register.cpp
 )
 target_include_directories(polydem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polydem_plugins PUBLIC polydem_engine)
+target_link_libraries(polydem_plugins PUBLIC polydem_engine PRIVATE polydem_cgal_overlap)
 
 # The example external plugin, and a twin built for a wrong ABI version that the loader must
 # refuse (tests/core/test_registry.cpp uses both).

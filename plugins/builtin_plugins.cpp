@@ -8,6 +8,8 @@ void register_brute_force(Registry&);
 void register_exhaustive(Registry&);
 void register_closest_feature(Registry&);
 void register_hooke(Registry&);
+void register_overlap_area(Registry&);
+void register_overlap_area_cgal(Registry&);
 void register_velocity_verlet(Registry&);
 void register_fill_region(Registry&);
 void register_box(Registry&);
@@ -19,6 +21,8 @@ void register_builtin_plugins(Registry& registry) {
   register_exhaustive(registry);       // narrowphase
   register_closest_feature(registry);  // narrowphase
   register_hooke(registry);            // force
+  register_overlap_area(registry);     // force
+  register_overlap_area_cgal(registry);  // force
   register_velocity_verlet(registry);  // integrator
   register_fill_region(registry);      // source
   register_box(registry);              // boundary

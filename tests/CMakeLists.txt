@@ -16,6 +16,7 @@ add_executable(polydem_tests
   app/test_cli.cpp
   plugins/broadphase/brute_force/test_brute_force.cpp
   plugins/force/hooke/test_hooke.cpp
+  plugins/force/overlap_area/test_overlap_area.cpp
   plugins/source/fill_region/test_fill_region.cpp
 )
 target_include_directories(polydem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "contact_table.hpp"
+#include "shape_library.hpp"
 
 namespace polydem {
 
@@ -47,6 +48,8 @@ class ForceLaw : public Stage {
   virtual double stable_timestep(const World& world) const = 0;
   // Energy stored in the contacts' springs (J per unit depth), for energy bookkeeping.
   virtual double stored_energy(const World& world) const = 0;
+  // Whether the law models contacts between these two kinds of shape.
+  virtual bool handles(ShapeKind /*a*/, ShapeKind /*b*/) const { return true; }
 };
 
 // Advances the mobile bodies: predict before the forces, correct after them.

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/params.hpp"
 #include "core/world.hpp"
+#include "force/common/tangential_spring.hpp"
 #include "sched/task_system.hpp"
 
 namespace polydem {
@@ -44,6 +46,9 @@ void HookeForce::compute(World& world, TaskSystem& tasks) {
         continue;
       }
       const std::uint32_t i = c.i, j = c.j;
+      if (!handles(world.shapes[b.shape[i]].kind, world.shapes[b.shape[j]].kind))
+        throw std::runtime_error("force hooke models disc contacts (disc-disc, disc-polygon); polygon pairs "
+                                 "overlap by area: use force overlap_area");
       const Vec2& n = c.normal;
       const double overlap = -c.distance;
       const Vec2 ri = c.point - b.position[i];
@@ -56,23 +61,9 @@ void HookeForce::compute(World& world, TaskSystem& tasks) {
       const double fn = std::max(0.0, p_.kn * overlap - cn * vn);
 
       const Vec2 vt = v_rel - vn * n;
-      Vec2 xi = c.tangential_spring;
-      // Keep the spring in the current tangent line, at its length, as the contact turns.
-      const double length = xi.norm();
-      xi -= xi.dot(n) * n;
-      const double projected = xi.norm();
-      xi = projected > 0 ? Vec2(xi * (length / projected)) : Vec2(0, 0);
-      if (update_history) xi += vt * dt;
       const double ct = p_.tangential_damping ? cn : 0.0;
-      Vec2 ft = -p_.kt * xi - ct * vt;
-      const double cap = p_.friction * fn;
-      const double ft_norm = ft.norm();
-      if (ft_norm > cap) {
-        // Sliding: the force sits on the Coulomb cap and the spring is what produces it.
-        ft *= cap / ft_norm;
-        xi = p_.kt > 0 ? Vec2(-(ft + ct * vt) / p_.kt) : Vec2(0, 0);
-      }
-      if (update_history) c.tangential_spring = xi;
+      const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, p_.kt, ct, p_.friction * fn,
+                                              update_history);
       const Vec2 f = fn * n + ft;  // on j
       c.force = f;
       c.torque_j = cross(rj, f);

@@ -36,6 +36,10 @@ class HookeForce final : public ForceLaw {
   void compute(World& world, TaskSystem& tasks) override;
   double stable_timestep(const World& world) const override;
   double stored_energy(const World& world) const override;
+  // Discs with discs or polygons; polygon pairs overlap by area, not by depth.
+  bool handles(ShapeKind a, ShapeKind b) const override {
+    return a == ShapeKind::Disc || b == ShapeKind::Disc;
+  }
   const HookeParameters& parameters() const { return p_; }
 
  private:

@@ -43,8 +43,9 @@ void FillRegion::insert(World& world) {
   long long placed = 0;
   auto add = [&](const Vec2& c, double r) {
     NewBody body;
-    body.shape = world.shapes.add(make_disc(r));
+    body.shape = world.shapes.add(make_shape(p_.shape, r, rng));
     body.position = c;
+    body.angle = p_.shape.kind == ShapeRecipe::Disc ? 0.0 : rng.uniform(0, 2 * M_PI);
     body.velocity = p_.velocity;
     body.density = p_.density;
     world.bodies.add(body, world.shapes, world.time);
@@ -75,7 +76,7 @@ void FillRegion::insert(World& world) {
   }
   if (placed < p_.count)
     throw std::runtime_error("placed only " + std::to_string(placed) + " of " + std::to_string(p_.count) +
-                             " discs in the region without overlap; enlarge the region, lower 'count'" +
+                             " particles in the region without overlap; enlarge the region, lower 'count'" +
                              (p_.lattice ? "" : " or try 'pattern lattice'"));
 }
 

@@ -1,12 +1,14 @@
 #pragma once
-// source fill_region: places `count` discs in a rectangle once, when its line is executed:
-// on a square lattice, or at random without overlap (with the walls and with each other).
+// source fill_region: places `count` particles (discs or polygons) in a rectangle once, when its
+// line is executed: on a square lattice, or at random without overlap (with the walls and with
+// each other; polygons are kept apart by their bounding circles), polygons at random angles.
 // Sizes are drawn from a list of radii with number fractions; everything is seeded.
 #include <vector>
 
 #include "core/rng.hpp"
 #include "core/stages.hpp"
 #include "core/types.hpp"
+#include "source/common/shape_recipe.hpp"
 
 namespace polydem {
 
@@ -15,6 +17,7 @@ struct FillRegionParameters {
   long long count = 1;
   std::vector<double> radii{0.01};
   std::vector<double> fractions{1.0};
+  ShapeRecipe shape;
   bool lattice = false;
   double density = 2500;
   Vec2 velocity{0, 0};

@@ -5,16 +5,16 @@ namespace polydem {
 
 void register_fill_region(Registry& registry) {
   PluginInfo info{StageKind::Source, "fill_region",
-                  "places discs in a rectangle once: square lattice or random without overlap, "
-                  "polydisperse by radii and number fractions, seeded",
+                  "places discs or polygons in a rectangle once: square lattice or random without "
+                  "overlap, polydisperse by radii and number fractions, seeded",
                   {}, nullptr};
   info.params = {
       {"xlo", ParamType::Real, std::nullopt, "m", "left edge of the region", {}, {}, {}},
       {"xhi", ParamType::Real, std::nullopt, "m", "right edge of the region", {}, {}, {}},
       {"ylo", ParamType::Real, std::nullopt, "m", "bottom of the region", {}, {}, {}},
       {"yhi", ParamType::Real, std::nullopt, "m", "top of the region", {}, {}, {}},
-      {"count", ParamType::Integer, std::nullopt, "", "number of discs", {}, 1.0, 1e8},
-      {"radii", ParamType::RealList, "0.01", "m", "disc radii, comma-separated", {}, 0.0, {}, true},
+      {"count", ParamType::Integer, std::nullopt, "", "number of particles", {}, 1.0, 1e8},
+      {"radii", ParamType::RealList, "0.01", "m", "radii (polygons: of the corners' circle), comma-separated", {}, 0.0, {}, true},
       {"fractions", ParamType::RealList, "", "", "number fraction of each radius; default equal", {}, 0.0, {}},
       {"pattern", ParamType::Choice, "random", "", "where the discs go", {"random", "lattice"}, {}, {}},
       {"density", ParamType::Real, "2500", "kg/m^2", "mass per area (2D: per unit depth)", {}, 0.0, {}, true},
@@ -22,8 +22,10 @@ void register_fill_region(Registry& registry) {
       {"vy", ParamType::Real, "0", "m/s", "initial velocity, y", {}, {}, {}},
       {"seed", ParamType::Integer, "1", "", "random seed (sizes and positions)", {}, 0.0, {}},
   };
+  for (ParamSpec& spec : shape_recipe_params()) info.params.push_back(std::move(spec));
   info.create = [](const ParamSet& p) {
     FillRegionParameters f;
+    f.shape = shape_recipe_from(p);
     f.lo = Vec2(p.real("xlo"), p.real("ylo"));
     f.hi = Vec2(p.real("xhi"), p.real("yhi"));
     if (!(f.hi.x() > f.lo.x())) throw ParamError("xhi", "'xhi' must be above 'xlo'");

@@ -1,0 +1,140 @@
+#pragma once
+// The body of OverlapAreaForce, included by the two plugins that instantiate it.
+#include <cmath>
+#include <limits>
+
+#include "core/world.hpp"
+#include "force/common/tangential_spring.hpp"
+#include "overlap_area.hpp"
+#include "sched/task_system.hpp"
+
+namespace polydem {
+namespace overlap_area_detail {
+
+// Lens where two discs at centre distance d overlap.
+inline OverlapGeometry disc_disc_overlap(double r1, double r2, double d, const Contact& c) {
+  OverlapGeometry g;
+  g.normal = c.normal;
+  g.centroid = c.point;
+  if (d >= r1 + r2) return g;
+  const double small = std::min(r1, r2);
+  if (d <= std::abs(r1 - r2)) {  // one disc inside the other
+    g.area = M_PI * small * small;
+    g.chord = 2 * small;
+    return g;
+  }
+  const double a1 = std::clamp((d * d + r1 * r1 - r2 * r2) / (2 * d * r1), -1.0, 1.0);
+  const double a2 = std::clamp((d * d + r2 * r2 - r1 * r1) / (2 * d * r2), -1.0, 1.0);
+  const double k = (-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2);
+  g.area = r1 * r1 * std::acos(a1) + r2 * r2 * std::acos(a2) - 0.5 * std::sqrt(std::max(0.0, k));
+  g.chord = std::sqrt(std::max(0.0, k)) / d;
+  return g;
+}
+
+// Circular segment of a disc of radius r cut by a straight face `depth` deep into it.
+inline OverlapGeometry disc_face_overlap(double r, double depth, const Contact& c) {
+  OverlapGeometry g;
+  g.normal = c.normal;
+  g.centroid = c.point;
+  const double h = std::clamp(r - depth, -r, r);  // centre to face
+  const double half_chord = std::sqrt(std::max(0.0, r * r - h * h));
+  g.area = r * r * std::acos(h / r) - h * half_chord;
+  g.chord = 2 * half_chord;
+  return g;
+}
+
+// L_c = 4 r_i r_j / (r_i + r_j), kept away from zero for a contact at a centre of mass.
+inline double characteristic_length(const Vec2& ri, const Vec2& rj, double radius_i, double radius_j) {
+  const double li = ri.norm(), lj = rj.norm();
+  return std::max(4 * li * lj / (li + lj), 0.05 * std::min(radius_i, radius_j));
+}
+
+template <OverlapPolygonFn Clip>
+OverlapGeometry contact_overlap(const World& w, const Contact& c) {
+  const ParticleStore& b = w.bodies;
+  const Shape& si = w.shapes[b.shape[c.i]];
+  const Shape& sj = w.shapes[b.shape[c.j]];
+  if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
+    OverlapPolygon overlap;
+    Clip({w.corners.of(c.i), w.corners.count(c.i)}, {w.corners.of(c.j), w.corners.count(c.j)}, overlap);
+    return overlap_geometry(overlap, b.position[c.j] - b.position[c.i]);
+  }
+  if (si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc)
+    return disc_disc_overlap(si.radius, sj.radius, (b.position[c.j] - b.position[c.i]).norm(), c);
+  return disc_face_overlap(si.kind == ShapeKind::Disc ? si.radius : sj.radius, -c.distance, c);
+}
+
+}  // namespace overlap_area_detail
+
+template <OverlapPolygonFn Clip>
+void OverlapAreaForce<Clip>::compute(World& world, TaskSystem& tasks) {
+  const ParticleStore& b = world.bodies;
+  std::vector<Contact>& records = world.contacts.records();
+  const double dt = world.dt;
+  const bool update = !world.setup_pass;
+  const double kt = 2.0 / 7.0 * p_.modulus;
+  tasks.parallel_for(records.size(), 128, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t k = begin; k < end; ++k) {
+      Contact& c = records[k];
+      const OverlapGeometry g =
+          c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c) : OverlapGeometry{};
+      if (!(g.area > 0)) {
+        c.force = Vec2(0, 0);
+        c.torque_i = c.torque_j = 0;
+        if (update) {  // the contact broke: its history goes
+          c.tangential_spring = Vec2(0, 0);
+          c.old_area = 0;
+        }
+        continue;
+      }
+      const std::uint32_t i = c.i, j = c.j;
+      const Vec2 ri = g.centroid - b.position[i];
+      const Vec2 rj = g.centroid - b.position[j];
+      const double lc = overlap_area_detail::characteristic_length(ri, rj, b.radius[i], b.radius[j]);
+      const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
+      const double elastic = p_.modulus * g.area / lc;
+      const double area_rate = (g.area - c.old_area) / dt;
+      const double damping = p_.damping * std::sqrt(reduced_mass * p_.modulus) * area_rate / lc;
+      const double fn = std::max(0.0, elastic + damping);
+      const Vec2& n = g.normal;
+      const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
+      const Vec2 vt = v_rel - v_rel.dot(n) * n;
+      const double ct = p_.tangential_damping ? p_.damping * std::sqrt(reduced_mass * kt) : 0.0;
+      const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, kt, ct, p_.friction * fn, update);
+      if (update) c.old_area = g.area;
+      const Vec2 f = fn * n + ft;  // on j
+      c.force = f;
+      c.point = g.centroid;
+      c.normal = n;
+      c.torque_j = cross(rj, f);
+      c.torque_i = -cross(ri, f);
+    }
+  });
+}
+
+template <OverlapPolygonFn Clip>
+double OverlapAreaForce<Clip>::stable_timestep(const World& world) const {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < world.bodies.size(); ++i)
+    if (!world.bodies.fixed(i)) m_min = std::min(m_min, world.bodies.mass[i]);
+  return std::isfinite(m_min) ? 0.1 * M_PI * std::sqrt(m_min / p_.modulus) : std::numeric_limits<double>::infinity();
+}
+
+template <OverlapPolygonFn Clip>
+double OverlapAreaForce<Clip>::stored_energy(const World& world) const {
+  // Approximate: the overlap as a strip of width `chord`, F_e growing linearly with its depth.
+  const double kt = 2.0 / 7.0 * p_.modulus;
+  double e = 0;
+  for (const Contact& c : world.contacts.records()) {
+    if (!c.touching) continue;
+    const OverlapGeometry g = overlap_area_detail::contact_overlap<Clip>(world, c);
+    if (!(g.area > 0) || !(g.chord > 0)) continue;
+    const Vec2 ri = g.centroid - world.bodies.position[c.i], rj = g.centroid - world.bodies.position[c.j];
+    const double lc =
+        overlap_area_detail::characteristic_length(ri, rj, world.bodies.radius[c.i], world.bodies.radius[c.j]);
+    e += 0.5 * (p_.modulus * g.area / lc) * (g.area / g.chord) + 0.5 * kt * c.tangential_spring.squaredNorm();
+  }
+  return e;
+}
+
+}  // namespace polydem
