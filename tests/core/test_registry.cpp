@@ -78,7 +78,9 @@ TEST(Registry, FindIsByKindAndName) {
 }
 
 TEST(Registry, GetUnknownListsAvailableNames) {
-  Registry r = builtins();
+  // Own plugins only, so that the list does not change whenever a built-in is added.
+  Registry r;
+  r.add(dummy(StageKind::Force, "hooke"));
   r.add(dummy(StageKind::Force, "second_law"));
   const std::string what = registry_error([&] { r.get(StageKind::Force, "hook"); });
   EXPECT_TRUE(contains(what, "unknown force law 'hook'")) << what;
@@ -95,9 +97,10 @@ TEST(Registry, NamesOfKind) {
 
 TEST(Registry, DuplicateBuiltinNameIsAnError) {
   Registry r = builtins();
+  const std::size_t before = r.of_kind(StageKind::Force).size();
   const std::string what = registry_error([&] { r.add(dummy(StageKind::Force, "hooke")); });
   EXPECT_TRUE(contains(what, "hooke")) << what;
-  EXPECT_EQ(r.of_kind(StageKind::Force).size(), 1u);
+  EXPECT_EQ(r.of_kind(StageKind::Force).size(), before);
   // The same name in another kind is a different plugin.
   EXPECT_NO_THROW(r.add(dummy(StageKind::Probe, "hooke")));
 }
