@@ -14,6 +14,7 @@ add_library(polydem_plugins STATIC
   force/overlap_area/overlap_area.cpp         force/overlap_area/register.cpp
   force/overlap_area_cgal/overlap_area_cgal.cpp
   integrator/velocity_verlet/velocity_verlet.cpp integrator/velocity_verlet/register.cpp
+  integrator/gear/gear.cpp                    integrator/gear/register.cpp
   source/fill_region/fill_region.cpp          source/fill_region/register.cpp
   source/common/shape_recipe.cpp
   boundary/box/box.cpp                        boundary/box/register.cpp

@@ -11,6 +11,7 @@ void register_hooke(Registry&);
 void register_overlap_area(Registry&);
 void register_overlap_area_cgal(Registry&);
 void register_velocity_verlet(Registry&);
+void register_gear(Registry&);
 void register_fill_region(Registry&);
 void register_box(Registry&);
 void register_wall_force(Registry&);
@@ -24,6 +25,7 @@ void register_builtin_plugins(Registry& registry) {
   register_overlap_area(registry);     // force
   register_overlap_area_cgal(registry);  // force
   register_velocity_verlet(registry);  // integrator
+  register_gear(registry);             // integrator
   register_fill_region(registry);      // source
   register_box(registry);              // boundary
   register_wall_force(registry);       // probe

@@ -16,6 +16,8 @@ add_executable(polydem_tests
   app/test_cli.cpp
   plugins/broadphase/brute_force/test_brute_force.cpp
   plugins/force/hooke/test_hooke.cpp
+  plugins/force/test_force_law_conformance.cpp
+  plugins/integrator/gear/test_gear.cpp
   plugins/force/overlap_area/test_overlap_area.cpp
   plugins/source/fill_region/test_fill_region.cpp
 )

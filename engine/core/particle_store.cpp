@@ -24,6 +24,8 @@ std::size_t ParticleStore::add(const NewBody& b, const ShapeLibrary& shapes, dou
   radius.push_back(s.radius);
   shape.push_back(b.shape);
   flags.push_back(b.fixed ? kFixed : 0);
+  position_derivatives.push_back({Vec2(0, 0), Vec2(0, 0), Vec2(0, 0), Vec2(0, 0)});
+  angle_derivatives.push_back({0, 0, 0, 0});
   id.push_back(b.fixed ? next_fixed_id_-- : static_cast<std::int64_t>(mobile_count_++));
   pour_time.push_back(time_now);
   ++layout_version_;

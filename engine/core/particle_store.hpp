@@ -4,6 +4,7 @@
 // Walls and floors are bodies too, flagged fixed: they take part in contacts like any other
 // polygon, their integrator skips them, and the force they receive is what a base-pressure
 // probe measures (the paper's code does the same).
+#include <array>
 #include <vector>
 
 #include "types.hpp"
@@ -46,6 +47,10 @@ class ParticleStore {
   std::vector<double> radius;                 // bounding radius, copied from the shape
   std::vector<std::uint32_t> shape;
   std::vector<std::uint8_t> flags;
+  // Higher time derivatives (2nd to 5th) of position and angle, for predictor-correctors; kept
+  // unscaled so that a new time step between runs needs no rescaling. Zero for new bodies.
+  std::vector<std::array<Vec2, 4>> position_derivatives;
+  std::vector<std::array<double, 4>> angle_derivatives;
   // Cold bookkeeping.
   std::vector<std::int64_t> id;
   std::vector<double> pour_time;

@@ -55,6 +55,8 @@ class ForceLaw : public Stage {
 // Advances the mobile bodies: predict before the forces, correct after them.
 class Integrator : public Stage {
  public:
+  // Called at the start of every run, once the forces of the current state are known.
+  virtual void start(World& /*world*/) {}
   virtual void predict(World& world, TaskSystem& tasks) = 0;
   virtual void correct(World& world, TaskSystem& tasks) = 0;
 };

@@ -127,6 +127,7 @@ void Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
   world_.setup_pass = true;
   compute_forces();
   world_.setup_pass = false;
+  integrator_->start(world_);
   if (!observed_start_) {
     observed_start_ = true;
     for (auto& o : observers_) o->observe(world_);
