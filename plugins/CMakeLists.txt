@@ -8,6 +8,8 @@ target_link_libraries(polydem_cgal_overlap PRIVATE polydem_engine CGAL::CGAL)
 add_library(polydem_plugins STATIC
   builtin_plugins.cpp
   broadphase/brute_force/brute_force.cpp      broadphase/brute_force/register.cpp
+  broadphase/sweep_and_prune/sweep_and_prune.cpp broadphase/sweep_and_prune/register.cpp
+  broadphase/cell_list/cell_list.cpp          broadphase/cell_list/register.cpp
   narrowphase/exhaustive/exhaustive.cpp       narrowphase/exhaustive/register.cpp
   narrowphase/closest_feature/closest_feature.cpp narrowphase/closest_feature/register.cpp
   force/hooke/hooke.cpp                       force/hooke/register.cpp

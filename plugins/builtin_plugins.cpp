@@ -5,6 +5,8 @@
 namespace polydem {
 
 void register_brute_force(Registry&);
+void register_sweep_and_prune(Registry&);
+void register_cell_list(Registry&);
 void register_exhaustive(Registry&);
 void register_closest_feature(Registry&);
 void register_hooke(Registry&);
@@ -19,6 +21,8 @@ void register_thermo(Registry&);
 
 void register_builtin_plugins(Registry& registry) {
   register_brute_force(registry);      // broadphase
+  register_sweep_and_prune(registry);  // broadphase
+  register_cell_list(registry);        // broadphase
   register_exhaustive(registry);       // narrowphase
   register_closest_feature(registry);  // narrowphase
   register_hooke(registry);            // force

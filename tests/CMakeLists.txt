@@ -14,7 +14,9 @@ add_executable(polydem_tests
   io/test_run_report.cpp
   geom/test_polygon_distance.cpp
   app/test_cli.cpp
+  cases/test_heptagons_in_box.cpp
   plugins/broadphase/brute_force/test_brute_force.cpp
+  plugins/broadphase/test_broadphase_twins.cpp
   plugins/force/hooke/test_hooke.cpp
   plugins/force/test_force_law_conformance.cpp
   plugins/integrator/gear/test_gear.cpp

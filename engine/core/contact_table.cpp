@@ -20,6 +20,19 @@ void ContactTable::update(const PairList& pairs) {
   records_.swap(spare_);
 }
 
+void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
+  std::size_t out = 0;
+  for (const Contact& c : records_) {
+    const std::uint32_t i = old_to_new[c.i], j = old_to_new[c.j];
+    if (i == ~0u || j == ~0u) continue;
+    records_[out] = c;
+    records_[out].i = i;
+    records_[out].j = j;
+    ++out;
+  }
+  records_.resize(out);
+}
+
 void ContactTable::index_bodies(std::size_t body_count) {
   offsets_.assign(body_count + 1, 0);
   for (const Contact& c : records_) {

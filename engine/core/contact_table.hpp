@@ -41,6 +41,10 @@ class ContactTable {
   // new pairs start fresh, pairs that left are dropped. O(old + new).
   void update(const PairList& sorted_pairs);
 
+  // After bodies were removed: drops their records and renumbers the rest with the store's
+  // old -> new map (monotone, so the order stays canonical).
+  void remap(const std::vector<std::uint32_t>& old_to_new);
+
   std::vector<Contact>& records() { return records_; }
   const std::vector<Contact>& records() const { return records_; }
   std::size_t size() const { return records_.size(); }

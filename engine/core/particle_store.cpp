@@ -32,4 +32,45 @@ std::size_t ParticleStore::add(const NewBody& b, const ShapeLibrary& shapes, dou
   return position.size() - 1;
 }
 
+namespace {
+
+template <class T>
+void compact(std::vector<T>& v, const std::vector<char>& doomed) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!doomed[i]) v[out++] = v[i];
+  v.resize(out);
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> ParticleStore::remove(const std::vector<char>& doomed) {
+  std::vector<std::uint32_t> map(size(), kRemoved);
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (!doomed[i]) map[i] = next++;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (doomed[i] && !fixed(i)) --mobile_count_;
+  compact(position, doomed);
+  compact(velocity, doomed);
+  compact(force, doomed);
+  compact(angle, doomed);
+  compact(omega, doomed);
+  compact(torque, doomed);
+  compact(inv_mass, doomed);
+  compact(inv_inertia, doomed);
+  compact(mass, doomed);
+  compact(inertia, doomed);
+  compact(radius, doomed);
+  compact(shape, doomed);
+  compact(flags, doomed);
+  compact(position_derivatives, doomed);
+  compact(angle_derivatives, doomed);
+  compact(id, doomed);
+  compact(pour_time, doomed);
+  ++layout_version_;
+  ++removal_version_;
+  return map;
+}
+
 }  // namespace polydem

@@ -33,11 +33,18 @@ class ParticleStore {
   // bodies get ids -1, -2, ... so that particle ids are what a user counts.
   std::size_t add(const NewBody& body, const ShapeLibrary& shapes, double time_now);
 
+  // Removes the bodies marked in `doomed` (one flag per body), keeping the others in order.
+  // Returns the old index -> new index map (kRemoved for removed bodies). Ids stay as they were.
+  static constexpr std::uint32_t kRemoved = ~0u;
+  std::vector<std::uint32_t> remove(const std::vector<char>& doomed);
+
   std::size_t size() const { return position.size(); }
   std::size_t mobile_count() const { return mobile_count_; }
   bool fixed(std::size_t i) const { return flags[i] & kFixed; }
   // Changes whenever bodies are added or removed, so caches laid out per body know to rebuild.
   std::uint64_t layout_version() const { return layout_version_; }
+  // Changes only when bodies are removed (indices shift); additions only append.
+  std::uint64_t removal_version() const { return removal_version_; }
 
   // Hot state.
   std::vector<Vec2> position, velocity, force;
@@ -58,6 +65,7 @@ class ParticleStore {
  private:
   std::size_t mobile_count_ = 0;
   std::uint64_t layout_version_ = 0;
+  std::uint64_t removal_version_ = 0;
   std::int64_t next_fixed_id_ = -1;
 };
 

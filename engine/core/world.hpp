@@ -25,6 +25,10 @@ struct World {
   bool setup_pass = false;
   // The active force law, for observers that report the energy stored in contacts.
   const class ForceLaw* force_law = nullptr;
+
+  // Removes bodies (particles that left the domain, say) from the store and the contact table.
+  // Stages that keep per-body state notice through ParticleStore::removal_version().
+  void remove_bodies(const std::vector<char>& doomed) { contacts.remap(bodies.remove(doomed)); }
 };
 
 }  // namespace polydem

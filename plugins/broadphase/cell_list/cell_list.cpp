@@ -1,0 +1,76 @@
+#include "cell_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/world.hpp"
+#include "sched/task_system.hpp"
+
+namespace polydem {
+namespace {
+
+// Cell coordinates packed into one key; offset so that negative coordinates sort correctly.
+std::uint64_t key(std::int64_t cx, std::int64_t cy) {
+  return (static_cast<std::uint64_t>(cx + (1ll << 31)) << 32) | static_cast<std::uint64_t>(cy + (1ll << 31));
+}
+
+}  // namespace
+
+void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
+  compute_boxes(world, tasks, boxes_);
+  const ParticleStore& b = world.bodies;
+  pairs.clear();
+  if (b.size() < 2) return;
+  // Default cell: twice the mean bounding radius of the mobile bodies, about one particle.
+  double cell = 0;
+  if (cell_size_) {
+    cell = *cell_size_;
+  } else {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < b.size(); ++i)
+      if (!b.fixed(i)) {
+        sum += b.radius[i];
+        ++n;
+      }
+    cell = n ? 2 * sum / static_cast<double>(n) : 1.0;
+  }
+  const double inv = 1.0 / cell;
+  auto coord = [&](double v) { return static_cast<std::int64_t>(std::floor(v * inv)); };
+  entries_.clear();
+  for (std::uint32_t i = 0; i < b.size(); ++i) {
+    const Box& box = boxes_[i];
+    for (std::int64_t cx = coord(box.lo.x()); cx <= coord(box.hi.x()); ++cx)
+      for (std::int64_t cy = coord(box.lo.y()); cy <= coord(box.hi.y()); ++cy) entries_.push_back({key(cx, cy), i});
+  }
+  std::sort(entries_.begin(), entries_.end(),
+            [](const Entry& x, const Entry& y) { return x.cell != y.cell ? x.cell < y.cell : x.body < y.body; });
+  cell_starts_.clear();
+  for (std::size_t k = 0; k < entries_.size(); ++k)
+    if (k == 0 || entries_[k].cell != entries_[k - 1].cell) cell_starts_.push_back(k);
+  cell_starts_.push_back(entries_.size());
+
+  const std::size_t cells = cell_starts_.size() - 1;
+  constexpr std::size_t grain = 256;
+  per_block_.resize(TaskSystem::block_count(cells, grain));
+  tasks.parallel_for(cells, grain, [&](std::size_t begin, std::size_t end, unsigned) {
+    PairList& out = per_block_[begin / grain];
+    out.clear();
+    for (std::size_t c = begin; c < end; ++c) {
+      const std::uint64_t here = entries_[cell_starts_[c]].cell;
+      for (std::size_t x = cell_starts_[c]; x < cell_starts_[c + 1]; ++x)
+        for (std::size_t y = x + 1; y < cell_starts_[c + 1]; ++y) {
+          const std::uint32_t i = entries_[x].body, j = entries_[y].body;
+          if (b.fixed(i) && b.fixed(j)) continue;
+          const Box &bi = boxes_[i], &bj = boxes_[j];
+          if (!overlap(bi, bj)) continue;
+          if (key(coord(std::max(bi.lo.x(), bj.lo.x())), coord(std::max(bi.lo.y(), bj.lo.y()))) != here) continue;
+          out.push_back({i, j});  // i < j: entries are sorted by body within a cell
+        }
+    }
+  });
+  for (const PairList& block : per_block_) pairs.insert(pairs.end(), block.begin(), block.end());
+  std::sort(pairs.begin(), pairs.end());
+}
+
+}  // namespace polydem

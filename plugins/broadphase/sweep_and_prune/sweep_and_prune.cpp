@@ -1,0 +1,117 @@
+#include "sweep_and_prune.hpp"
+
+#include <algorithm>
+
+#include "core/world.hpp"
+#include "sched/task_system.hpp"
+
+namespace polydem {
+namespace {
+
+// Bound order: by value, a lower before an upper at equal values (touching boxes overlap, as in
+// brute_force), then by body for a total order.
+template <class B>
+bool before(const B& a, const B& b) {
+  if (a.value != b.value) return a.value < b.value;
+  if (a.upper != b.upper) return !a.upper;
+  return a.body < b.body;
+}
+
+double bound_value(const Box& box, int axis, bool upper) {
+  return upper ? box.hi[axis] : box.lo[axis];
+}
+
+}  // namespace
+
+void SweepAndPrune::rebuild(const World& world) {
+  const ParticleStore& b = world.bodies;
+  bodies_ = b.size();
+  candidates_.clear();
+  for (int axis = 0; axis < 2; ++axis) {
+    bounds_[axis].clear();
+    for (std::uint32_t i = 0; i < bodies_; ++i) {
+      bounds_[axis].push_back({boxes_[i].lo[axis], i, false});
+      bounds_[axis].push_back({boxes_[i].hi[axis], i, true});
+    }
+    std::sort(bounds_[axis].begin(), bounds_[axis].end(), before<Bound>);
+  }
+  // One sweep along x with the set of open boxes; each new box meets every open one on x and
+  // becomes a candidate where y overlaps too.
+  std::vector<std::uint32_t> open;
+  for (const Bound& bound : bounds_[0]) {
+    if (bound.upper) {
+      open.erase(std::find(open.begin(), open.end(), bound.body));
+      continue;
+    }
+    for (std::uint32_t other : open) {
+      if (b.fixed(other) && b.fixed(bound.body)) continue;
+      if (overlap(boxes_[other], boxes_[bound.body]))
+        candidates_.push_back({std::min(other, bound.body), std::max(other, bound.body)});
+    }
+    open.push_back(bound.body);
+  }
+  std::sort(candidates_.begin(), candidates_.end());
+}
+
+void SweepAndPrune::append_new_bodies(const World& world) {
+  // New bodies join at the right end of each axis; the next sort moves them into place, and
+  // every pair whose order changes on the way is touched and checked.
+  for (std::uint32_t i = static_cast<std::uint32_t>(bodies_); i < world.bodies.size(); ++i)
+    for (int axis = 0; axis < 2; ++axis) {
+      bounds_[axis].push_back({boxes_[i].lo[axis], i, false});
+      bounds_[axis].push_back({boxes_[i].hi[axis], i, true});
+    }
+  bodies_ = world.bodies.size();
+}
+
+void SweepAndPrune::sort_axis(int axis, const World& world, PairList& touched) {
+  touched.clear();
+  std::vector<Bound>& v = bounds_[axis];
+  for (Bound& bound : v) bound.value = bound_value(boxes_[bound.body], axis, bound.upper);
+  for (std::size_t k = 1; k < v.size(); ++k) {
+    const Bound moving = v[k];
+    std::size_t at = k;
+    while (at > 0 && before(moving, v[at - 1])) {
+      const Bound& passed = v[at - 1];
+      // A lower passing an upper (boxes may start to overlap) or an upper passing a lower (they
+      // may stop): the pair is touched. Two bounds of one kind never change an overlap.
+      if (moving.upper != passed.upper && moving.body != passed.body &&
+          !(world.bodies.fixed(moving.body) && world.bodies.fixed(passed.body)))
+        touched.push_back({std::min(moving.body, passed.body), std::max(moving.body, passed.body)});
+      v[at] = v[at - 1];
+      --at;
+    }
+    v[at] = moving;
+  }
+}
+
+void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
+  compute_boxes(world, tasks, boxes_);
+  if (removal_version_ != world.bodies.removal_version() || world.bodies.size() < bodies_) {
+    removal_version_ = world.bodies.removal_version();
+    rebuild(world);
+    pairs = candidates_;
+    return;
+  }
+  append_new_bodies(world);
+  tasks.parallel_for(2, 1, [&](std::size_t begin, std::size_t end, unsigned) {
+    for (std::size_t axis = begin; axis < end; ++axis) sort_axis(static_cast<int>(axis), world, touched_[axis]);
+  });
+  // Every touched pair is decided by its final boxes: in if they overlap, out if not.
+  PairList& touched = touched_[0];
+  touched.insert(touched.end(), touched_[1].begin(), touched_[1].end());
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  merged_.clear();
+  std::size_t c = 0;
+  for (const Pair& p : touched) {
+    while (c < candidates_.size() && candidates_[c] < p) merged_.push_back(candidates_[c++]);
+    if (c < candidates_.size() && candidates_[c] == p) ++c;  // re-decided below
+    if (overlap(boxes_[p.i], boxes_[p.j])) merged_.push_back(p);
+  }
+  merged_.insert(merged_.end(), candidates_.begin() + static_cast<std::ptrdiff_t>(c), candidates_.end());
+  candidates_.swap(merged_);
+  pairs = candidates_;
+}
+
+}  // namespace polydem

@@ -1,0 +1,54 @@
+// cases/heptagons_in_box.case, shortened with -var, with each fast plugin swapped for its slow
+// twin: broadphases must give bit-identical trajectories, the narrowphases too (they agree on
+// every overlap verdict and the force law reads nothing else of them), and the thread count
+// must not matter. (The force-law twins are compared in test_overlap_area.cpp, within rounding.)
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "io/run_report.hpp"
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+std::string case_text() {
+  std::ifstream in(std::string(POLYDEM_SOURCE_DIR) + "/cases/heptagons_in_box.case");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Outcome {
+  std::uint64_t hash;
+  std::size_t touching;
+};
+
+Outcome run(const Variables& vars, unsigned threads = 1) {
+  Variables v{{"count", "150"}, {"fill_top", "0.2"}, {"steps", "10000"}};
+  for (const auto& [k, x] : vars) v[k] = x;
+  const std::string dir = test::temp_dir("heptagons");
+  auto r = test::run_case(case_text(), threads, dir, v, "heptagons_in_box.case");
+  std::size_t touching = 0;
+  for (const Contact& c : r->world().contacts.records()) touching += c.touching;
+  return {state_hash(r->world().bodies), touching};
+}
+
+TEST(HeptagonsInBox, FastAndSlowTwinsGiveTheSameTrajectory) {
+  const Outcome fast = run({});
+  EXPECT_GT(fast.touching, 100u) << "the heptagons must have piled up";
+  EXPECT_EQ(run({{"broadphase", "brute_force"}}).hash, fast.hash) << "sweep_and_prune vs brute_force";
+  EXPECT_EQ(run({{"broadphase", "cell_list"}}).hash, fast.hash) << "cell_list vs brute_force";
+  EXPECT_EQ(run({{"narrowphase", "exhaustive"}}).hash, fast.hash) << "closest_feature vs exhaustive";
+}
+
+TEST(HeptagonsInBox, SameBitsForOneTwoAndFourThreads) {
+  const Outcome one = run({}, 1);
+  EXPECT_EQ(run({}, 2).hash, one.hash);
+  EXPECT_EQ(run({}, 4).hash, one.hash);
+  EXPECT_NE(run({{"seed", "2"}}, 2).hash, one.hash) << "the hash must see the state";
+}
+
+}  // namespace
+}  // namespace polydem

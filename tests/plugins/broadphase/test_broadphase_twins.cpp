@@ -1,0 +1,82 @@
+// The fast broadphases against brute_force, step by step: bodies of mixed sizes and shapes
+// (discs, polygons, fixed walls) wander at random for thousands of steps while new ones are
+// inserted and old ones removed; the pair lists must be identical at every step.
+#include <gtest/gtest.h>
+
+#include "broadphase/brute_force/brute_force.hpp"
+#include "broadphase/cell_list/cell_list.hpp"
+#include "broadphase/sweep_and_prune/sweep_and_prune.hpp"
+#include "geom/shape_generator.hpp"
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+void add_random_body(World& w, Rng& rng) {
+  NewBody body;
+  const double r = rng.uniform(0.004, 0.03);  // a wide size mix
+  body.shape = rng.uniform() < 0.5 ? w.shapes.add(make_disc(r))
+                                   : w.shapes.add(make_polygon(roundish_polygon_corners(7, r, 0.7, 0.5, rng)));
+  body.position = Vec2(rng.uniform(0, 1), rng.uniform(0, 1));
+  body.angle = rng.uniform(0, 6.3);
+  w.bodies.add(body, w.shapes, 0);
+}
+
+void check_against_brute_force(Broadphase& fast, unsigned threads, int steps) {
+  World w;
+  Rng rng(31);
+  // Two fixed walls, overlapping each other (never a pair) and many bodies.
+  for (const auto& [lo, hi] : {std::pair{Vec2(-0.1, -0.1), Vec2(1.1, 0)}, std::pair{Vec2(-0.1, -0.1), Vec2(0, 1.1)}}) {
+    NewBody wall;
+    Vec2 centroid;
+    wall.shape = w.shapes.add(make_polygon({lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())}, &centroid));
+    wall.position = centroid;
+    wall.fixed = true;
+    w.bodies.add(wall, w.shapes, 0);
+  }
+  for (int k = 0; k < 300; ++k) add_random_body(w, rng);
+  ThreadPoolTaskSystem tasks(threads);
+  BruteForceBroadphase reference;
+  PairList expected, got;
+  std::size_t most = 0;
+  for (int step = 0; step < steps; ++step) {
+    ParticleStore& b = w.bodies;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (b.fixed(i)) continue;
+      // Small random moves (a few percent of a particle) as in a time step, turning too.
+      b.position[i] += Vec2(rng.uniform(-0.002, 0.002), rng.uniform(-0.002, 0.002));
+      b.position[i] = b.position[i].cwiseMax(Vec2(-0.05, -0.05)).cwiseMin(Vec2(1.05, 1.05));
+      b.angle[i] += rng.uniform(-0.05, 0.05);
+    }
+    if (step % 7 == 3) add_random_body(w, rng);
+    if (step % 11 == 5) add_random_body(w, rng), add_random_body(w, rng);
+    if (step % 97 == 50) {
+      std::vector<char> doomed(b.size(), 0);
+      for (int k = 0; k < 5; ++k) doomed[2 + static_cast<std::size_t>(rng.uniform() * (b.size() - 2))] = 1;
+      w.remove_bodies(doomed);
+    }
+    w.corners.update(w, tasks);
+    reference.find_pairs(w, tasks, expected);
+    fast.find_pairs(w, tasks, got);
+    ASSERT_EQ(got, expected) << "step " << step << ", " << b.size() << " bodies";
+    most = std::max(most, expected.size());
+  }
+  EXPECT_GT(most, 200u) << "too few pairs to mean anything";
+}
+
+TEST(SweepAndPrune, SamePairsAsBruteForceEveryStep) {
+  for (unsigned threads : {1u, 2u}) {
+    SweepAndPrune sap;
+    check_against_brute_force(sap, threads, 3000);
+  }
+}
+
+TEST(CellList, SamePairsAsBruteForceEveryStep) {
+  CellList automatic{std::nullopt};
+  check_against_brute_force(automatic, 2, 1000);
+  CellList tiny{0.003};  // smaller than every body: each spans many cells
+  check_against_brute_force(tiny, 1, 200);
+}
+
+}  // namespace
+}  // namespace polydem
