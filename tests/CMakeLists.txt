@@ -6,6 +6,7 @@ add_executable(polydem_tests
   support/case_run.cpp
   core/test_params.cpp
   core/test_shape_library.cpp
+  core/test_shape_library_cgal.cpp
   core/test_contact_table.cpp
   core/test_registry.cpp
   sched/test_thread_pool.cpp
@@ -24,7 +25,7 @@ add_executable(polydem_tests
   plugins/source/fill_region/test_fill_region.cpp
 )
 target_include_directories(polydem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polydem_tests PRIVATE polydem_plugins GTest::gtest_main)
+target_link_libraries(polydem_tests PRIVATE polydem_plugins GTest::gtest_main CGAL::CGAL)
 target_compile_definitions(polydem_tests PRIVATE
   POLYDEM_BINARY="$<TARGET_FILE:polydem>"
   POLYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -21,6 +21,12 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
   if (n < 3 || n > static_cast<std::size_t>(kMaxPolygonCorners))
     throw ShapeError("a polygon needs 3 to " + std::to_string(kMaxPolygonCorners) +
                      " corners, got " + std::to_string(n));
+  // Work relative to the corners' mean: the shoelace sums cancel badly for a small polygon given
+  // far from the origin (a 1 mm heptagon at 10 m loses eight digits of its area otherwise).
+  Vec2 reference(0, 0);
+  for (const auto& p : corners) reference += p;
+  reference /= static_cast<double>(n);
+  for (auto& p : corners) p -= reference;
   // Signed area, centroid and second moment by the shoelace decomposition into triangles
   // (origin, p_k, p_k+1); exact up to rounding for any simple polygon.
   double twice_area = 0;
@@ -41,7 +47,7 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
   }
   const Vec2 centroid = moment1 / (3.0 * twice_area);
   for (auto& p : corners) p -= centroid;
-  if (centroid_out) *centroid_out = centroid;
+  if (centroid_out) *centroid_out = reference + centroid;
 
   Shape s;
   s.kind = ShapeKind::Polygon;

@@ -50,5 +50,25 @@ TEST(HeptagonsInBox, SameBitsForOneTwoAndFourThreads) {
   EXPECT_NE(run({{"seed", "2"}}, 2).hash, one.hash) << "the hash must see the state";
 }
 
+TEST(HeptagonsInBox, DiscsAndPolygonsShareACase) {
+  // The case's heptagons plus a second source of discs: both force laws' disc-polygon paths.
+  std::string text = case_text();
+  text.replace(text.find("broadphase  ${broadphase}"), 0,
+               "source fill_region xlo 0.005 xhi 0.245 ylo 0.22 yhi 0.3 count 60 radii 0.004 seed 4\n");
+  const std::string dir = test::temp_dir("mixed");
+  auto r = test::run_case(text, 2, dir, {{"count", "100"}, {"fill_top", "0.2"}, {"steps", "20000"}}, "mixed.case");
+  const World& w = r->world();
+  std::size_t mixed = 0;
+  for (const Contact& c : w.contacts.records())
+    mixed += c.touching && w.shapes[w.bodies.shape[c.i]].kind != w.shapes[w.bodies.shape[c.j]].kind &&
+             !w.bodies.fixed(c.i) && !w.bodies.fixed(c.j);
+  EXPECT_GT(mixed, 20u) << "discs resting on heptagons";
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+    if (w.bodies.fixed(i)) continue;
+    ASSERT_TRUE(w.bodies.position[i].allFinite());
+    EXPECT_GT(w.bodies.position[i].y(), 0.0) << "nothing falls through the floor";
+  }
+}
+
 }  // namespace
 }  // namespace polydem

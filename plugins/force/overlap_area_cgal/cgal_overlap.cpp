@@ -45,7 +45,8 @@ void cgal_clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygo
     const bool on_a = pa.bounded_side(p) == CGAL::ON_BOUNDARY;
     const bool on_b = pb.bounded_side(p) == CGAL::ON_BOUNDARY;
     const int i = out.count++;
-    out.corners[i] = Vec2(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+    // Round the exact values once (to_double of a lazy number is only its interval estimate).
+    out.corners[i] = Vec2(CGAL::to_double(CGAL::exact(p.x())), CGAL::to_double(CGAL::exact(p.y())));
     // A corner of the result on both boundaries is where they cross (or touch).
     out.kind[i] = on_a && on_b ? OverlapCorner::Crossing : on_a ? OverlapCorner::A : OverlapCorner::B;
     out.edge_on_a[i] = pa.bounded_side(CGAL::midpoint(p, q)) == CGAL::ON_BOUNDARY;
@@ -54,7 +55,7 @@ void cgal_clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygo
 
 double cgal_overlap_area(const PolygonView& a, const PolygonView& b) {
   Polygon result;
-  return intersect(a, b, result) ? CGAL::to_double(result.area()) : 0.0;
+  return intersect(a, b, result) ? CGAL::to_double(CGAL::exact(result.area())) : 0.0;
 }
 
 }  // namespace polydem
