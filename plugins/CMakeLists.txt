@@ -18,7 +18,10 @@ add_library(polydem_plugins STATIC
   integrator/velocity_verlet/velocity_verlet.cpp integrator/velocity_verlet/register.cpp
   integrator/gear/gear.cpp                    integrator/gear/register.cpp
   source/fill_region/fill_region.cpp          source/fill_region/register.cpp
-  source/common/shape_recipe.cpp
+  source/common/shape_recipe.cpp              source/common/placement.cpp
+  source/point_source/point_source.cpp        source/point_source/register.cpp
+  source/rain/rain.cpp                        source/rain/register.cpp
+  boundary/drain/drain.cpp                    boundary/drain/register.cpp
   boundary/box/box.cpp                        boundary/box/register.cpp
   probe/wall_force/wall_force.cpp             probe/wall_force/register.cpp
   output/thermo/thermo.cpp                    output/thermo/register.cpp

@@ -15,7 +15,10 @@ void register_overlap_area_cgal(Registry&);
 void register_velocity_verlet(Registry&);
 void register_gear(Registry&);
 void register_fill_region(Registry&);
+void register_point_source(Registry&);
+void register_rain(Registry&);
 void register_box(Registry&);
+void register_drain(Registry&);
 void register_wall_force(Registry&);
 void register_thermo(Registry&);
 
@@ -31,7 +34,10 @@ void register_builtin_plugins(Registry& registry) {
   register_velocity_verlet(registry);  // integrator
   register_gear(registry);             // integrator
   register_fill_region(registry);      // source
+  register_point_source(registry);     // source
+  register_rain(registry);             // source
   register_box(registry);              // boundary
+  register_drain(registry);            // boundary
   register_wall_force(registry);       // probe
   register_thermo(registry);           // output
 }

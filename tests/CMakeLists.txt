@@ -12,6 +12,7 @@ add_executable(polydem_tests
   sched/test_thread_pool.cpp
   case/test_case_reader.cpp
   sim/test_determinism.cpp
+  sim/test_settle.cpp
   io/test_run_report.cpp
   geom/test_polygon_distance.cpp
   app/test_cli.cpp
@@ -23,6 +24,9 @@ add_executable(polydem_tests
   plugins/integrator/gear/test_gear.cpp
   plugins/force/overlap_area/test_overlap_area.cpp
   plugins/source/fill_region/test_fill_region.cpp
+  plugins/source/point_source/test_point_source.cpp
+  plugins/source/rain/test_rain.cpp
+  plugins/boundary/drain/test_drain.cpp
 )
 target_include_directories(polydem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polydem_tests PRIVATE polydem_plugins GTest::gtest_main CGAL::CGAL)

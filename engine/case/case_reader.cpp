@@ -148,13 +148,33 @@ class Reader {
       return;
     }
     if (cmd == "run") {
-      expect_count(words, 2, "run N (steps)");
+      const std::string usage = "run N [until settled [tolerance R] [hold T]]";
+      if (words.size() < 2) fail(&words[0], "'run' needs a step count; usage: " + usage);
       ParamSpec spec{"run", ParamType::Integer, std::nullopt, "", "", {}, 0.0, std::nullopt};
       Command c = make(CommandType::Run, words[0]);
       try {
         c.steps = parse_integer(spec, words[1].text);
       } catch (const ParamError& e) {
         fail(&words[1], e.what());
+      }
+      if (words.size() > 2) {
+        if (words[2].text != "until") fail(&words[2], "unexpected word '" + words[2].text + "'; usage: " + usage);
+        if (words.size() < 4 || words[3].text != "settled")
+          fail(words.size() < 4 ? &words[2] : &words[3], "expected 'until settled'; usage: " + usage);
+        static const std::vector<ParamSpec> settle_keys = {
+            {"tolerance", ParamType::Real, "1e-5", "", "kinetic energy per particle over m g d", {}, 0.0, {}, true},
+            {"hold", ParamType::Real, "0.1", "s", "how long it must stay below", {}, 0.0, {}},
+        };
+        std::vector<std::string> rest;
+        for (std::size_t k = 4; k < words.size(); ++k) rest.push_back(words[k].text);
+        try {
+          const ParamSet p = ParamSet::parse(settle_keys, rest);
+          c.until_settled = true;
+          c.settle_tolerance = p.real("tolerance");
+          c.settle_hold = p.real("hold");
+        } catch (const ParamError& e) {
+          fail(e.word >= 0 ? &words[4 + e.word] : &words[3], std::string("'until settled': ") + e.what());
+        }
       }
       if (!have_timestep_) fail(&words[0], "'run' before any 'timestep' line; set the time step first, e.g. 'timestep 1e-5'");
       script_.commands.push_back(std::move(c));

@@ -6,7 +6,7 @@
 //
 // Commands:
 //   variable NAME VALUE          timestep DT            gravity GX GY
-//   plugin load PATH             run N
+//   plugin load PATH             run N [until settled [tolerance R] [hold T]]
 //   broadphase|narrowphase|force|integrator NAME [key value]...   (one of each; a new line replaces)
 //   source|boundary|probe|output NAME [key value]...              (any number)
 #include <map>

@@ -21,6 +21,11 @@ struct Command {
   double timestep = 0;         // Timestep
   Vec2 gravity{0, 0};          // Gravity
   long long steps = 0;         // Run
+  // Run ... until settled: stop early once the heap's mean kinetic energy per particle has
+  // stayed below tolerance * m g d (its mass, gravity, diameter) for `hold` seconds.
+  bool until_settled = false;
+  double settle_tolerance = 1e-5;
+  double settle_hold = 0.1;
   const PluginInfo* plugin = nullptr;  // Stage
   std::unique_ptr<Stage> stage;        // Stage: built when read, handed over when executed
 };

@@ -65,6 +65,8 @@ class Integrator : public Stage {
 class Source : public Stage {
  public:
   virtual void insert(World& world) = 0;
+  // Whether the source has nothing more to insert (a heap is not settled while it pours).
+  virtual bool done() const { return true; }
 };
 
 // Walls and floors: creates its fixed bodies once, may move them every step.

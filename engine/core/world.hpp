@@ -28,7 +28,11 @@ struct World {
 
   // Removes bodies (particles that left the domain, say) from the store and the contact table.
   // Stages that keep per-body state notice through ParticleStore::removal_version().
-  void remove_bodies(const std::vector<char>& doomed) { contacts.remap(bodies.remove(doomed)); }
+  void remove_bodies(const std::vector<char>& doomed) {
+    for (std::size_t i = 0; i < doomed.size(); ++i) removed_particles += doomed[i] && !bodies.fixed(i);
+    contacts.remap(bodies.remove(doomed));
+  }
+  std::size_t removed_particles = 0;  // mobile particles removed so far
 };
 
 }  // namespace polydem

@@ -104,6 +104,11 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
     out << "  \"particle_steps_per_second\": " << json_number(rate) << ",\n";
     out << "  \"contacts\": " << touching << ",\n";
     out << "  \"candidate_pairs\": " << w.contacts.size() << ",\n";
+    out << "  \"removed_particles\": " << w.removed_particles << ",\n";
+    if (sim.settle_requested()) {
+      out << "  \"settled\": " << (sim.settled_time() ? "true" : "false") << ",\n";
+      out << "  \"settled_time\": " << (sim.settled_time() ? json_number(*sim.settled_time()) : "null") << ",\n";
+    }
     out << "  \"stage_seconds\": {";
     for (std::size_t k = 0; k < kStageParts; ++k)
       out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": " << json_number(sim.timers().seconds(k));

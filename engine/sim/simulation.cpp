@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <iostream>
 #include <sstream>
 
@@ -30,6 +31,7 @@ std::string fmt(double v) {
 
 Simulation::Simulation(const Registry& registry, TaskSystem& tasks) : registry_(registry), tasks_(tasks) {
   warn = [](const std::string& message) { std::cerr << "polydem: warning: " << message << "\n"; };
+  inform = [](const std::string& message) { std::cerr << "polydem: " << message << "\n"; };
 }
 
 Simulation::~Simulation() = default;
@@ -101,7 +103,11 @@ void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor)
         throw CaseError(c.where, std::string(describe(c.plugin->kind)) + " '" + c.plugin->name + "': " + e.what());
       }
       break;
-    case CommandType::Run: run(c.steps, total_steps, monitor); break;
+    case CommandType::Run: {
+      SettleRule rule{c.settle_tolerance, c.settle_hold};
+      run(c.steps, total_steps, monitor, c.until_settled ? &rule : nullptr);
+      break;
+    }
   }
 }
 
@@ -117,7 +123,7 @@ void Simulation::check_timestep() {
   }
 }
 
-void Simulation::run(long long steps, long long total_steps, RunMonitor* monitor) {
+bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle) {
   if (!(world_.dt > 0)) throw SimulationError("no time step set: add 'timestep DT' before 'run'");
   ensure_core_stages();
   check_timestep();
@@ -133,12 +139,54 @@ void Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
     for (auto& o : observers_) o->observe(world_);
   }
   timers_.lap(StagePart::Observe);
-  for (long long k = 0; k < steps; ++k) {
+  if (settle) {
+    settle_requested_ = true;
+    settled_time_.reset();
+  }
+  std::optional<double> calm_since;  // when the heap last became calm
+  bool settled = false;
+  for (long long k = 0; k < steps && !settled; ++k) {
     step();
     ++steps_run_;
     if (monitor) monitor->step_done(world_, steps_run_, total_steps);
+    if (!settle || world_.step % 100 != 0) continue;
+    bool pouring = false;
+    for (const auto& s : sources_) pouring = pouring || !s->done();
+    if (pouring || heap_agitation() > settle->tolerance) {
+      calm_since.reset();
+      continue;
+    }
+    if (!calm_since) calm_since = world_.time;
+    if (world_.time - *calm_since >= settle->hold) {
+      settled = true;
+      settled_time_ = world_.time;
+      inform("settled at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) + " s)");
+    }
   }
+  if (settle && !settled)
+    warn("not settled after " + std::to_string(steps) + " steps (t = " + fmt(world_.time) +
+         " s): raise the step count, or the damping, or loosen 'tolerance'");
   check_state();
+  return settled;
+}
+
+double Simulation::heap_agitation() const {
+  const ParticleStore& b = world_.bodies;
+  std::vector<char> in_heap(b.size(), 0);
+  for (const Contact& c : world_.contacts.records())
+    if (c.touching && !b.fixed(c.i) && !b.fixed(c.j)) in_heap[c.i] = in_heap[c.j] = 1;
+  double energy = 0, mass = 0, diameter = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!in_heap[i]) continue;
+    energy += 0.5 * b.mass[i] * b.velocity[i].squaredNorm() + 0.5 * b.inertia[i] * b.omega[i] * b.omega[i];
+    mass += b.mass[i];
+    diameter += 2 * b.radius[i];
+    ++n;
+  }
+  const double g = world_.gravity.norm();
+  if (n == 0 || !(g > 0)) return std::numeric_limits<double>::infinity();
+  return (energy / n) / ((mass / n) * g * (diameter / n));
 }
 
 void Simulation::compute_forces() {

@@ -8,6 +8,7 @@
 // canonical order: no locks, and the same bits for any number of threads.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -43,8 +44,19 @@ class Simulation {
   void execute(CaseScript& script, RunMonitor* monitor);
   // Executes one command (Stage commands hand their stage over).
   void execute(Command& command, long long total_steps, RunMonitor* monitor);
-  // Advances `steps` steps (stages missing by then get their defaults).
-  void run(long long steps, long long total_steps, RunMonitor* monitor);
+  // Advances `steps` steps (stages missing by then get their defaults); with a settle rule,
+  // stops early once the heap is at rest. Returns whether it settled (false without a rule).
+  struct SettleRule {
+    double tolerance = 1e-5;  // mean kinetic energy per heap particle over m g d
+    double hold = 0.1;        // s
+  };
+  bool run(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle = nullptr);
+  // Mean kinetic energy (translation and rotation) of the particles touching another particle,
+  // over their mean m |g| d; +inf when there are none. The measure `until settled` uses.
+  double heap_agitation() const;
+  // When the last `run ... until settled` settled (s), if it did.
+  std::optional<double> settled_time() const { return settled_time_; }
+  bool settle_requested() const { return settle_requested_; }
   // Lets probes and outputs write their files; call once, at the end.
   void finish();
 
@@ -53,8 +65,8 @@ class Simulation {
   // Names of the plugins in use, by kind, for the summary.
   std::vector<std::pair<std::string, std::string>> pipeline() const;
 
-  // Where warnings go (stderr by default).
-  std::function<void(const std::string&)> warn;
+  // Where warnings and notes go (stderr by default).
+  std::function<void(const std::string&)> warn, inform;
 
  private:
   void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage);
@@ -83,6 +95,8 @@ class Simulation {
   std::size_t checked_bodies_ = 0;  // body count when the time step was last checked
   bool warned_timestep_ = false;
   bool observed_start_ = false;
+  std::optional<double> settled_time_;
+  bool settle_requested_ = false;
 };
 
 }  // namespace polydem

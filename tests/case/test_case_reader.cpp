@@ -135,7 +135,21 @@ TEST_F(CaseReader, RunNeedsNonNegativeWholeSteps) {
   expect_error("timestep 1e-5\nrun 10.5", 2, 5, "10.5", {"expects a whole number"});
   expect_error("timestep 1e-5\nrun -3", 2, 5, "-3", {"must be >= 0"});
   expect_error("timestep 1e-5\nrun many", 2, 5, "many", {"expects a whole number"});
-  expect_error("timestep 1e-5\nrun", 2, 1, "run", {"needs more words"});
+  expect_error("timestep 1e-5\nrun", 2, 1, "run", {"'run' needs a step count"});
+}
+
+TEST_F(CaseReader, RunUntilSettled) {
+  const CaseScript s = read("timestep 1e-5\nrun 100 until settled tolerance 1e-4 hold 0.5\nrun 7\n");
+  ASSERT_EQ(s.commands.size(), 3u);
+  EXPECT_TRUE(s.commands[1].until_settled);
+  EXPECT_DOUBLE_EQ(s.commands[1].settle_tolerance, 1e-4);
+  EXPECT_DOUBLE_EQ(s.commands[1].settle_hold, 0.5);
+  EXPECT_FALSE(s.commands[2].until_settled);
+  expect_error("timestep 1e-5\nrun 100 until", 2, 9, "until", {"expected 'until settled'"});
+  expect_error("timestep 1e-5\nrun 100 until calm", 2, 15, "calm", {"expected 'until settled'"});
+  expect_error("timestep 1e-5\nrun 100 forever", 2, 9, "forever", {"unexpected word 'forever'"});
+  expect_error("timestep 1e-5\nrun 100 until settled hold -1", 2, 28, "-1", {"'hold' must be >= 0"});
+  expect_error("timestep 1e-5\nrun 100 until settled wait 1", 2, 23, "wait", {"unknown key 'wait'", "tolerance, hold"});
 }
 
 TEST_F(CaseReader, RunBeforeTimestep) {

@@ -31,6 +31,7 @@ inline std::unique_ptr<CaseRun> run_case(const std::string& text, unsigned threa
   else run->tasks = std::make_unique<ThreadPoolTaskSystem>(threads);
   run->sim = std::make_unique<Simulation>(run->registry, *run->tasks);
   run->sim->warn = [](const std::string&) {};
+  run->sim->inform = [](const std::string&) {};
   run->world().output_dir = out_dir;
   run->sim->execute(run->script, nullptr);
   return run;

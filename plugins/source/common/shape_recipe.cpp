@@ -1,11 +1,19 @@
 #include "shape_recipe.hpp"
 
+#include <algorithm>
+
 #include "geom/shape_generator.hpp"
 
 namespace polydem {
 
-std::vector<ParamSpec> shape_recipe_params() {
+double ParticleMix::largest_radius() const { return *std::max_element(radii.begin(), radii.end()); }
+
+std::vector<ParamSpec> particle_mix_params() {
   return {
+      {"radii", ParamType::RealList, "0.01", "m", "radii (polygons: of the corners' circle), comma-separated", {}, 0.0, {}, true},
+      {"fractions", ParamType::RealList, "", "", "number fraction of each radius; default equal", {}, 0.0, {}},
+      {"density", ParamType::Real, "2500", "kg/m^2", "mass per area (2D: per unit depth)", {}, 0.0, {}, true},
+      {"seed", ParamType::Integer, "1", "", "random seed (sizes, shapes, positions)", {}, 0.0, {}},
       {"shape", ParamType::Choice, "disc", "", "particle shape", {"disc", "regular", "roundish"}, {}, {}},
       {"corners", ParamType::Integer, "7", "", "polygon corners", {}, 3.0, static_cast<double>(kMaxPolygonCorners)},
       {"aspect", ParamType::Real, "1", "", "roundish: ellipse's short over long semi-axis", {}, 0.0, 1.0, true},
@@ -13,14 +21,25 @@ std::vector<ParamSpec> shape_recipe_params() {
   };
 }
 
-ShapeRecipe shape_recipe_from(const ParamSet& p) {
-  ShapeRecipe r;
+ParticleMix particle_mix_from(const ParamSet& p) {
+  ParticleMix m;
+  m.radii = p.reals("radii");
+  const std::vector<double> fractions =
+      p.has("fractions") ? p.reals("fractions") : std::vector<double>(m.radii.size(), 1.0);
+  if (fractions.size() != m.radii.size())
+    throw ParamError("fractions", "'fractions' needs one value per radius (" + std::to_string(m.radii.size()) + ")");
+  m.cumulative.clear();
+  double total = 0;
+  for (double f : fractions) m.cumulative.push_back(total += f);
+  if (!(total > 0)) throw ParamError("fractions", "'fractions' must not all be zero");
   const std::string& kind = p.text("shape");
-  r.kind = kind == "disc" ? ShapeRecipe::Disc : kind == "regular" ? ShapeRecipe::Regular : ShapeRecipe::Roundish;
-  r.corners = static_cast<int>(p.integer("corners"));
-  r.aspect = p.real("aspect");
-  r.jitter = p.real("jitter");
-  return r;
+  m.shape.kind = kind == "disc" ? ShapeRecipe::Disc : kind == "regular" ? ShapeRecipe::Regular : ShapeRecipe::Roundish;
+  m.shape.corners = static_cast<int>(p.integer("corners"));
+  m.shape.aspect = p.real("aspect");
+  m.shape.jitter = p.real("jitter");
+  m.density = p.real("density");
+  m.seed = static_cast<std::uint64_t>(p.integer("seed"));
+  return m;
 }
 
 Shape make_shape(const ShapeRecipe& recipe, double radius, Rng& rng) {

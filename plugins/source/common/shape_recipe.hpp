@@ -1,8 +1,10 @@
 #pragma once
-// What shape a source makes, from the keys every source shares:
-//   shape disc|regular|roundish   corners N   aspect A   jitter J
-// `radii` are then disc radii, or the radius of the circle (the ellipse's long semi-axis) the
-// corners lie on. Roundish polygons are drawn anew for every particle, as in the paper.
+// What particles a source makes, from the keys every source shares:
+//   radii R1,R2,...  fractions F1,F2,...  density D  seed S
+//   shape disc|regular|roundish  corners N  aspect A  jitter J
+// `radii` are disc radii, or the radius of the circle (the ellipse's long semi-axis) a polygon's
+// corners lie on; fractions are by number. Roundish polygons are drawn anew for every particle,
+// as in the paper.
 #include <vector>
 
 #include "core/params.hpp"
@@ -18,8 +20,20 @@ struct ShapeRecipe {
   double jitter = 0.5;
 };
 
-std::vector<ParamSpec> shape_recipe_params();
-ShapeRecipe shape_recipe_from(const ParamSet& params);
+struct ParticleMix {
+  std::vector<double> radii{0.01};
+  std::vector<double> cumulative{1.0};  // running sums of the fractions
+  ShapeRecipe shape;
+  double density = 2500;
+  std::uint64_t seed = 1;
+
+  double draw_radius(Rng& rng) const { return radii[rng.pick(cumulative)]; }
+  double largest_radius() const;
+};
+
+// The keys above, for a source's parameter list, and their checked values.
+std::vector<ParamSpec> particle_mix_params();
+ParticleMix particle_mix_from(const ParamSet& params);
 
 // A shape of the recipe with the given radius; `rng` draws roundish corners.
 Shape make_shape(const ShapeRecipe& recipe, double radius, Rng& rng);

@@ -3,9 +3,6 @@
 // line is executed: on a square lattice, or at random without overlap (with the walls and with
 // each other; polygons are kept apart by their bounding circles), polygons at random angles.
 // Sizes are drawn from a list of radii with number fractions; everything is seeded.
-#include <vector>
-
-#include "core/rng.hpp"
 #include "core/stages.hpp"
 #include "core/types.hpp"
 #include "source/common/shape_recipe.hpp"
@@ -15,13 +12,9 @@ namespace polydem {
 struct FillRegionParameters {
   Vec2 lo{0, 0}, hi{1, 1};
   long long count = 1;
-  std::vector<double> radii{0.01};
-  std::vector<double> fractions{1.0};
-  ShapeRecipe shape;
+  ParticleMix mix;
   bool lattice = false;
-  double density = 2500;
   Vec2 velocity{0, 0};
-  std::uint64_t seed = 1;
 };
 
 class FillRegion final : public Source {
@@ -30,7 +23,6 @@ class FillRegion final : public Source {
   void insert(World& world) override;
 
  private:
-  std::vector<double> draw_radii(Rng& rng) const;
   FillRegionParameters p_;
   bool done_ = false;
 };

@@ -1,0 +1,11 @@
+#pragma once
+// Whether a new particle fits: its bounding circle against every body already in the world
+// (discs exactly, polygons and walls through their exact distance to the circle). Conservative
+// for polygons, which are never placed overlapping anything.
+#include "core/world.hpp"
+
+namespace polydem {
+
+bool circle_is_free(const World& world, const Vec2& centre, double radius);
+
+}  // namespace polydem

@@ -1,0 +1,35 @@
+#include "rain.hpp"
+
+#include <cmath>
+
+#include "core/world.hpp"
+#include "source/common/placement.hpp"
+
+namespace polydem {
+
+void Rain::insert(World& world) {
+  constexpr int kTries = 20;
+  const double r_max = p_.mix.largest_radius();
+  while (inserted_ < p_.count) {
+    const long long layer = inserted_ / p_.per_layer;
+    if (world.time < p_.start + static_cast<double>(layer) * p_.period) return;
+    const double r = p_.mix.draw_radius(rng_);
+    bool placed = false;
+    for (int t = 0; t < kTries && !placed; ++t) {
+      const Vec2 at(rng_.uniform(p_.xlo + r, p_.xhi - r), p_.y + rng_.uniform(-r_max, r_max));
+      if (!circle_is_free(world, at, r)) continue;
+      NewBody body;
+      body.shape = world.shapes.add(make_shape(p_.mix.shape, r, rng_));
+      body.position = at;
+      body.angle = p_.mix.shape.kind == ShapeRecipe::Disc ? 0.0 : rng_.uniform(0, 2 * M_PI);
+      body.velocity = Vec2(0, p_.vy);
+      body.density = p_.mix.density;
+      world.bodies.add(body, world.shapes, world.time);
+      placed = true;
+    }
+    if (!placed) return;  // this layer's band is crowded: the rest follows next step
+    ++inserted_;
+  }
+}
+
+}  // namespace polydem

@@ -1,0 +1,33 @@
+#pragma once
+// source rain: rains particles uniformly over a width, layer by layer: every `period` seconds a
+// layer of `per_layer` particles appears at random x in [xlo, xhi] around height y. The
+// literature finds the pressure dip under a point-source heap and not under a rained one, so
+// this is the control experiment. Particles that do not fit yet wait for the next step.
+#include "core/rng.hpp"
+#include "core/stages.hpp"
+#include "source/common/shape_recipe.hpp"
+
+namespace polydem {
+
+struct RainParameters {
+  double xlo = 0, xhi = 1, y = 1;
+  double period = 0.1;  // s between layers
+  double start = 0;
+  long long count = 1, per_layer = 1;
+  ParticleMix mix;
+  double vy = 0;
+};
+
+class Rain final : public Source {
+ public:
+  explicit Rain(const RainParameters& p) : p_(p), rng_(p.mix.seed) {}
+  void insert(World& world) override;
+  bool done() const override { return inserted_ >= p_.count; }
+
+ private:
+  RainParameters p_;
+  Rng rng_;
+  long long inserted_ = 0;
+};
+
+}  // namespace polydem
