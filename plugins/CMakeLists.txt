@@ -4,6 +4,11 @@ add_library(polydem_cgal_overlap OBJECT force/overlap_area_cgal/cgal_overlap.cpp
 target_include_directories(polydem_cgal_overlap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(polydem_cgal_overlap PRIVATE polydem_engine CGAL::CGAL)
 
+# The VTK writers, likewise in one file, so VTK's many include paths stay there.
+add_library(polydem_vtk_output OBJECT output/vtk/vtk_output.cpp)
+target_include_directories(polydem_vtk_output PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(polydem_vtk_output PRIVATE polydem_engine VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
+
 # Built-in plugins, one folder per plugin (<kind>/<name>/), registered by builtin_plugins.cpp.
 add_library(polydem_plugins STATIC
   builtin_plugins.cpp
@@ -24,10 +29,15 @@ add_library(polydem_plugins STATIC
   boundary/drain/drain.cpp                    boundary/drain/register.cpp
   boundary/box/box.cpp                        boundary/box/register.cpp
   probe/wall_force/wall_force.cpp             probe/wall_force/register.cpp
+  probe/base_pressure/base_pressure.cpp       probe/base_pressure/register.cpp
+  probe/stress_field/stress_field.cpp         probe/stress_field/register.cpp
   output/thermo/thermo.cpp                    output/thermo/register.cpp
+  output/particles_csv/particles_csv.cpp      output/particles_csv/register.cpp
+  output/contacts_csv/contacts_csv.cpp        output/contacts_csv/register.cpp
+  output/vtk/register.cpp
 )
 target_include_directories(polydem_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polydem_plugins PUBLIC polydem_engine PRIVATE polydem_cgal_overlap)
+target_link_libraries(polydem_plugins PUBLIC polydem_engine PRIVATE polydem_cgal_overlap polydem_vtk_output)
 
 # The example external plugin, and a twin built for a wrong ABI version that the loader must
 # refuse (tests/core/test_registry.cpp uses both).

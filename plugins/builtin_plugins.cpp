@@ -20,7 +20,12 @@ void register_rain(Registry&);
 void register_box(Registry&);
 void register_drain(Registry&);
 void register_wall_force(Registry&);
+void register_base_pressure(Registry&);
+void register_stress_field(Registry&);
 void register_thermo(Registry&);
+void register_particles_csv(Registry&);
+void register_contacts_csv(Registry&);
+void register_vtk(Registry&);
 
 void register_builtin_plugins(Registry& registry) {
   register_brute_force(registry);      // broadphase
@@ -39,7 +44,12 @@ void register_builtin_plugins(Registry& registry) {
   register_box(registry);              // boundary
   register_drain(registry);            // boundary
   register_wall_force(registry);       // probe
+  register_base_pressure(registry);    // probe
+  register_stress_field(registry);     // probe
   register_thermo(registry);           // output
+  register_particles_csv(registry);    // output
+  register_contacts_csv(registry);     // output
+  register_vtk(registry);              // output
 }
 
 }  // namespace polydem

@@ -27,9 +27,13 @@ add_executable(polydem_tests
   plugins/source/point_source/test_point_source.cpp
   plugins/source/rain/test_rain.cpp
   plugins/boundary/drain/test_drain.cpp
+  plugins/output/vtk/test_vtk_output.cpp
+  plugins/probe/base_pressure/test_base_pressure.cpp
+  plugins/probe/stress_field/test_stress_field.cpp
 )
 target_include_directories(polydem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polydem_tests PRIVATE polydem_plugins GTest::gtest_main CGAL::CGAL)
+target_link_libraries(polydem_tests PRIVATE polydem_plugins GTest::gtest_main CGAL::CGAL
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(polydem_tests PRIVATE
   POLYDEM_BINARY="$<TARGET_FILE:polydem>"
   POLYDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -37,3 +41,10 @@ target_compile_definitions(polydem_tests PRIVATE
   POLYDEM_WRONG_ABI_PLUGIN="$<TARGET_FILE:polydem_center_of_mass_wrong_abi>")
 add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_mass_wrong_abi)
 gtest_discover_tests(polydem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The README's default case end to end: pour, settle, weight on the floor, ParaView series, the
+# paper's figures. About two minutes; label `heap` (ctest -L heap runs it alone).
+add_test(NAME HeapSmall.PourSettleFiguresAndParaView
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_heap_small_figures.py
+                 $<TARGET_FILE:polydem> ${CMAKE_SOURCE_DIR})
+set_tests_properties(HeapSmall.PourSettleFiguresAndParaView PROPERTIES TIMEOUT 1200 LABELS heap)

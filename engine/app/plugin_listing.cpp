@@ -21,7 +21,7 @@ void print_plugins(std::ostream& out, const Registry& registry, const StageKind*
           for (const auto& c : s.choices) type += (type.empty() ? "" : "|") + c;
         }
         out << "      " << std::setw(20) << s.name << std::setw(14) << type << " " << std::setw(8)
-            << (s.unit.empty() ? "-" : s.unit) << std::setw(18) << def << s.help << "\n";
+            << (s.unit.empty() ? "-" : s.unit) << std::setw(18) << def << " " << s.help << "\n";
       }
     }
     if (registry.of_kind(kind).empty()) out << "  (none)\n";

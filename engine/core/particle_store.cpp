@@ -26,8 +26,10 @@ std::size_t ParticleStore::add(const NewBody& b, const ShapeLibrary& shapes, dou
   flags.push_back(b.fixed ? kFixed : 0);
   position_derivatives.push_back({Vec2(0, 0), Vec2(0, 0), Vec2(0, 0), Vec2(0, 0)});
   angle_derivatives.push_back({0, 0, 0, 0});
-  id.push_back(b.fixed ? next_fixed_id_-- : static_cast<std::int64_t>(mobile_count_++));
+  id.push_back(b.fixed ? next_fixed_id_-- : next_mobile_id_++);
+  if (!b.fixed) ++mobile_count_;
   pour_time.push_back(time_now);
+  size_class.push_back(b.size_class);
   ++layout_version_;
   return position.size() - 1;
 }
@@ -68,6 +70,7 @@ std::vector<std::uint32_t> ParticleStore::remove(const std::vector<char>& doomed
   compact(angle_derivatives, doomed);
   compact(id, doomed);
   compact(pour_time, doomed);
+  compact(size_class, doomed);
   ++layout_version_;
   ++removal_version_;
   return map;

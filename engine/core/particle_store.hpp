@@ -23,6 +23,7 @@ struct NewBody {
   double omega = 0;
   double density = 1;  // kg/m^2: in 2D a body's mass is per unit depth
   bool fixed = false;
+  std::uint8_t size_class = 0;  // which of its source's radii it was drawn with
 };
 
 class ShapeLibrary;
@@ -61,9 +62,11 @@ class ParticleStore {
   // Cold bookkeeping.
   std::vector<std::int64_t> id;
   std::vector<double> pour_time;
+  std::vector<std::uint8_t> size_class;
 
  private:
   std::size_t mobile_count_ = 0;
+  std::int64_t next_mobile_id_ = 0;  // never reused, also after removals
   std::uint64_t layout_version_ = 0;
   std::uint64_t removal_version_ = 0;
   std::int64_t next_fixed_id_ = -1;

@@ -9,8 +9,6 @@
 #include "atomic_file.hpp"
 
 namespace polydem {
-namespace {
-
 std::vector<std::size_t> mobile_in_id_order(const ParticleStore& b) {
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < b.size(); ++i)
@@ -18,6 +16,8 @@ std::vector<std::size_t> mobile_in_id_order(const ParticleStore& b) {
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return b.id[x] < b.id[y]; });
   return order;
 }
+
+namespace {
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";

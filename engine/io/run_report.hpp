@@ -11,6 +11,9 @@
 
 namespace polydem {
 
+// Store indices of the mobile particles, sorted by id: the order every table is written in.
+std::vector<std::size_t> mobile_in_id_order(const ParticleStore& bodies);
+
 // FNV-1a over the exact bytes of x, y, angle, vx, vy, omega of every mobile particle, taken in
 // id order: independent of how particles are stored, equal only for bit-identical states.
 std::uint64_t state_hash(const ParticleStore& bodies);

@@ -92,7 +92,10 @@ TEST(Registry, NamesOfKind) {
   EXPECT_EQ(empty.names_of_kind(StageKind::Probe), "(none)");
   const std::string what = registry_error([&] { empty.get(StageKind::Probe, "x"); });
   EXPECT_TRUE(contains(what, "(none)")) << what;
-  EXPECT_EQ(builtins().names_of_kind(StageKind::Output), "thermo");
+  Registry two;
+  two.add(dummy(StageKind::Output, "thermo"));
+  two.add(dummy(StageKind::Output, "vtk"));
+  EXPECT_EQ(two.names_of_kind(StageKind::Output), "thermo, vtk");  // in registration order
 }
 
 TEST(Registry, DuplicateBuiltinNameIsAnError) {
@@ -118,6 +121,7 @@ TEST(Registry, NeedsNameAndFactory) {
 // exercise the override path without a second plugin library.
 TEST(Registry, NonBuiltinOverridesBuiltinWithWarning) {
   Registry r = builtins();
+  const std::size_t outputs = r.of_kind(StageKind::Output).size();
   PluginInfo replacement = dummy(StageKind::Output, "thermo");
   replacement.origin = "/opt/lib/libmy_thermo.so";
   replacement.summary = "replacement";
@@ -130,7 +134,7 @@ TEST(Registry, NonBuiltinOverridesBuiltinWithWarning) {
   EXPECT_TRUE(contains(warnings[0], "overrides the built-in")) << warnings[0];
   EXPECT_TRUE(r.take_warnings().empty());  // taken
   EXPECT_EQ(r.get(StageKind::Output, "thermo").summary, "replacement");
-  EXPECT_EQ(r.of_kind(StageKind::Output).size(), 1u);
+  EXPECT_EQ(r.of_kind(StageKind::Output).size(), outputs);  // replaced, not added
   // A second non-built-in of the same name is a clash, not another override.
   PluginInfo again = dummy(StageKind::Output, "thermo");
   again.origin = "/opt/lib/other.so";

@@ -24,6 +24,7 @@ std::vector<ParamSpec> particle_mix_params() {
 ParticleMix particle_mix_from(const ParamSet& p) {
   ParticleMix m;
   m.radii = p.reals("radii");
+  if (m.radii.size() > 255) throw ParamError("radii", "at most 255 radii (size classes) per source");
   const std::vector<double> fractions =
       p.has("fractions") ? p.reals("fractions") : std::vector<double>(m.radii.size(), 1.0);
   if (fractions.size() != m.radii.size())

@@ -27,7 +27,8 @@ struct ParticleMix {
   double density = 2500;
   std::uint64_t seed = 1;
 
-  double draw_radius(Rng& rng) const { return radii[rng.pick(cumulative)]; }
+  // The index of a radius drawn by the fractions (the particle's size class).
+  std::size_t draw_class(Rng& rng) const { return rng.pick(cumulative); }
   double largest_radius() const;
 };
 

@@ -12,12 +12,14 @@ void FillRegion::insert(World& world) {
   if (done_) return;
   done_ = true;
   Rng rng(p_.mix.seed);
-  std::vector<double> radii;
-  for (long long k = 0; k < p_.count; ++k) radii.push_back(p_.mix.draw_radius(rng));
+  std::vector<std::size_t> classes;
+  for (long long k = 0; k < p_.count; ++k) classes.push_back(p_.mix.draw_class(rng));
   const double r_max = p_.mix.largest_radius();
   long long placed = 0;
-  auto add = [&](const Vec2& c, double r) {
+  auto add = [&](const Vec2& c, std::size_t size_class) {
+    const double r = p_.mix.radii[size_class];
     NewBody body;
+    body.size_class = static_cast<std::uint8_t>(size_class);
     body.shape = world.shapes.add(make_shape(p_.mix.shape, r, rng));
     body.position = c;
     body.angle = p_.mix.shape.kind == ShapeRecipe::Disc ? 0.0 : rng.uniform(0, 2 * M_PI);
@@ -31,18 +33,17 @@ void FillRegion::insert(World& world) {
     const double pitch = 2.1 * r_max;
     for (double y = p_.lo.y() + r_max; y <= p_.hi.y() - r_max && placed < p_.count; y += pitch)
       for (double x = p_.lo.x() + r_max; x <= p_.hi.x() - r_max && placed < p_.count; x += pitch) {
-        const double r = radii[placed];
-        if (circle_is_free(world, Vec2(x, y), r)) add(Vec2(x, y), r);
+        if (circle_is_free(world, Vec2(x, y), p_.mix.radii[classes[placed]])) add(Vec2(x, y), classes[placed]);
       }
   } else {
     constexpr int kTries = 2000;
     for (long long k = 0; k < p_.count; ++k) {
-      const double r = radii[k];
+      const double r = p_.mix.radii[classes[k]];
       bool ok = false;
       for (int t = 0; t < kTries && !ok; ++t) {
         const Vec2 c(rng.uniform(p_.lo.x() + r, p_.hi.x() - r), rng.uniform(p_.lo.y() + r, p_.hi.y() - r));
         if (circle_is_free(world, c, r)) {
-          add(c, r);
+          add(c, classes[k]);
           ok = true;
         }
       }

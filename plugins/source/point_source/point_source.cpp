@@ -16,7 +16,8 @@ void PointSource::insert(World& world) {
     const double due = p_.start + static_cast<double>(inserted_) / p_.rate;
     if (world.time < due) return;
     if (!drawn_) {
-      radius_ = p_.mix.draw_radius(rng_);
+      class_ = p_.mix.draw_class(rng_);
+      radius_ = p_.mix.radii[class_];
       shape_ = make_shape(p_.mix.shape, radius_, rng_);
       drawn_ = true;
     }
@@ -30,6 +31,7 @@ void PointSource::insert(World& world) {
       body.angle = p_.mix.shape.kind == ShapeRecipe::Disc ? 0.0 : rng_.uniform(0, 2 * M_PI);
       body.velocity = p_.velocity;
       body.density = p_.mix.density;
+      body.size_class = static_cast<std::uint8_t>(class_);
       world.bodies.add(body, world.shapes, world.time);
       placed = true;
     }

@@ -34,6 +34,7 @@ class PointSource final : public Source {
   double worst_delay_ = 0;  // s, how late the worst particle came
   // The next particle, drawn once, so that waiting for a free spot does not change the sequence.
   bool drawn_ = false;
+  std::size_t class_ = 0;
   double radius_ = 0;
   Shape shape_;
 };

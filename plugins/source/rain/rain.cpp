@@ -13,7 +13,8 @@ void Rain::insert(World& world) {
   while (inserted_ < p_.count) {
     const long long layer = inserted_ / p_.per_layer;
     if (world.time < p_.start + static_cast<double>(layer) * p_.period) return;
-    const double r = p_.mix.draw_radius(rng_);
+    const std::size_t size_class = p_.mix.draw_class(rng_);
+    const double r = p_.mix.radii[size_class];
     bool placed = false;
     for (int t = 0; t < kTries && !placed; ++t) {
       const Vec2 at(rng_.uniform(p_.xlo + r, p_.xhi - r), p_.y + rng_.uniform(-r_max, r_max));
@@ -24,6 +25,7 @@ void Rain::insert(World& world) {
       body.angle = p_.mix.shape.kind == ShapeRecipe::Disc ? 0.0 : rng_.uniform(0, 2 * M_PI);
       body.velocity = Vec2(0, p_.vy);
       body.density = p_.mix.density;
+      body.size_class = static_cast<std::uint8_t>(size_class);
       world.bodies.add(body, world.shapes, world.time);
       placed = true;
     }

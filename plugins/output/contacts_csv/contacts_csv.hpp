@@ -1,0 +1,22 @@
+#pragma once
+// output contacts_csv: the force network at the end of the run: contacts.csv with one row per
+// touching contact, i,j (body ids; walls negative), x,y (contact point), nx,ny (unit normal
+// from i to j), fn (normal force, >= 0), ft (tangential force along the normal turned +90
+// degrees), fx,fy (the force i exerts on j); forces per unit depth (N/m).
+#include <string>
+
+#include "core/stages.hpp"
+
+namespace polydem {
+
+class ContactsCsv final : public Output {
+ public:
+  explicit ContactsCsv(std::string file) : file_(std::move(file)) {}
+  void observe(const World&) override {}
+  void finish(const World& world) override;
+
+ private:
+  std::string file_;
+};
+
+}  // namespace polydem

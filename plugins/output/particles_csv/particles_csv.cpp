@@ -1,0 +1,48 @@
+#include "particles_csv.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/world.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_report.hpp"
+
+namespace polydem {
+
+void ParticlesCsv::observe(const World& w) {
+  if (every_ > 0 && w.step % every_ == 0) {
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, "_%09lld", static_cast<long long>(w.step));
+    write(w, suffix);
+  }
+}
+
+void ParticlesCsv::finish(const World& w) { write(w, ""); }
+
+void ParticlesCsv::write(const World& w, const std::string& suffix) const {
+  const ParticleStore& b = w.bodies;
+  const std::vector<std::size_t> order = mobile_in_id_order(b);
+  write_file_atomically(w.output_dir + "/" + prefix_ + suffix + ".csv", [&](std::ostream& out) {
+    out << "id,x,y,angle,vx,vy,omega,area,radius,corners,pour_time,size_class\n";
+    for (std::size_t i : order) {
+      const Shape& s = w.shapes[b.shape[i]];
+      out << b.id[i] << ',' << exact(b.position[i].x()) << ',' << exact(b.position[i].y()) << ',' << exact(b.angle[i])
+          << ',' << exact(b.velocity[i].x()) << ',' << exact(b.velocity[i].y()) << ',' << exact(b.omega[i]) << ','
+          << exact(s.area) << ',' << exact(s.radius) << ',' << s.vertices.size() << ',' << exact(b.pour_time[i]) << ','
+          << static_cast<int>(b.size_class[i]) << '\n';
+    }
+  });
+  write_file_atomically(w.output_dir + "/outlines" + suffix + ".csv", [&](std::ostream& out) {
+    out << "id,k,x,y\n";
+    for (std::size_t i : order) {
+      const Shape& s = w.shapes[b.shape[i]];
+      const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
+      for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+        const Vec2 p = b.position[i] + rotate(s.vertices[k], c, sn);
+        out << b.id[i] << ',' << k << ',' << exact(p.x()) << ',' << exact(p.y()) << '\n';
+      }
+    }
+  });
+}
+
+}  // namespace polydem

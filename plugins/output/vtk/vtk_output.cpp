@@ -1,0 +1,154 @@
+#include "vtk_output.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkZLibDataCompressor.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/world.hpp"
+#include "io/atomic_file.hpp"
+
+namespace polydem {
+namespace {
+
+constexpr int kDiscSides = 24;
+
+vtkNew<vtkDoubleArray> named_array(const char* name, int components) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  return a;
+}
+
+void write_polydata(vtkPolyData* data, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  vtkNew<vtkZLibDataCompressor> compressor;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();  // raw binary
+  writer->SetCompressor(compressor);
+  if (writer->Write() != 1) throw std::runtime_error("cannot write '" + tmp + "' (disk full?)");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename '" + tmp + "'");
+}
+
+void write_collection(const std::string& path, const std::vector<std::pair<double, std::string>>& frames) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+    for (const auto& [time, file] : frames)
+      out << "    <DataSet timestep=\"" << exact(time) << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+    out << "  </Collection>\n</VTKFile>\n";
+  });
+}
+
+}  // namespace
+
+void write_particles_vtp(const World& w, const std::string& path) {
+  const ParticleStore& b = w.bodies;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkTypeInt64Array> ids;
+  ids->SetName("id");
+  auto velocity = named_array("velocity", 3), omega = named_array("omega", 1), force = named_array("force", 3);
+  auto pour = named_array("pour_time", 1), area = named_array("area", 1);
+  vtkNew<vtkUnsignedCharArray> size_class;
+  size_class->SetName("size_class");
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.fixed(i)) continue;
+    const Shape& s = w.shapes[b.shape[i]];
+    const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
+    const int corners = s.kind == ShapeKind::Disc ? kDiscSides : static_cast<int>(s.vertices.size());
+    cells->InsertNextCell(corners);
+    for (int k = 0; k < corners; ++k) {
+      const Vec2 local = s.kind == ShapeKind::Disc
+                             ? Vec2(s.radius * std::cos(2 * M_PI * k / kDiscSides), s.radius * std::sin(2 * M_PI * k / kDiscSides))
+                             : s.vertices[static_cast<std::size_t>(k)];
+      const Vec2 p = b.position[i] + rotate(local, c, sn);
+      cells->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), 0.0));
+    }
+    ids->InsertNextValue(b.id[i]);
+    velocity->InsertNextTuple3(b.velocity[i].x(), b.velocity[i].y(), 0);
+    omega->InsertNextValue(b.omega[i]);
+    force->InsertNextTuple3(b.force[i].x(), b.force[i].y(), 0);
+    pour->InsertNextValue(b.pour_time[i]);
+    area->InsertNextValue(s.area);
+    size_class->InsertNextValue(b.size_class[i]);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(cells);
+  vtkCellData* cd = data->GetCellData();
+  cd->AddArray(ids);
+  cd->AddArray(velocity);
+  cd->AddArray(omega);
+  cd->AddArray(force);
+  cd->AddArray(pour);
+  cd->AddArray(area);
+  cd->AddArray(size_class);
+  write_polydata(data, path);
+}
+
+void write_contacts_vtp(const World& w, const std::string& path) {
+  const ParticleStore& b = w.bodies;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto fn = named_array("fn", 1), ft = named_array("ft", 1), force = named_array("force", 3);
+  for (const Contact& c : w.contacts.records()) {
+    if (!c.touching) continue;
+    // Centre to centre between particles; a wall's centre means nothing, so its end is the
+    // contact point.
+    const Vec2 from = b.fixed(c.i) ? c.point : b.position[c.i];
+    const Vec2 to = b.fixed(c.j) ? c.point : b.position[c.j];
+    lines->InsertNextCell(2);
+    lines->InsertCellPoint(points->InsertNextPoint(from.x(), from.y(), 0));
+    lines->InsertCellPoint(points->InsertNextPoint(to.x(), to.y(), 0));
+    fn->InsertNextValue(c.force.dot(c.normal));
+    ft->InsertNextValue(c.force.dot(perp(c.normal)));
+    force->InsertNextTuple3(c.force.x(), c.force.y(), 0);
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  data->GetCellData()->AddArray(fn);
+  data->GetCellData()->AddArray(ft);
+  data->GetCellData()->AddArray(force);
+  write_polydata(data, path);
+}
+
+void VtkOutput::write_frame(const World& w) {
+  if (last_written_ == w.step) return;
+  last_written_ = w.step;
+  make_directories(w.output_dir + "/vtk");
+  char name[64];
+  std::snprintf(name, sizeof name, "vtk/particles_%09lld.vtp", static_cast<long long>(w.step));
+  write_particles_vtp(w, w.output_dir + "/" + name);
+  particle_frames_.emplace_back(w.time, name);
+  std::snprintf(name, sizeof name, "vtk/contacts_%09lld.vtp", static_cast<long long>(w.step));
+  write_contacts_vtp(w, w.output_dir + "/" + name);
+  contact_frames_.emplace_back(w.time, name);
+  // The collections last: they list only frames that are complete on disk.
+  write_collection(w.output_dir + "/particles.pvd", particle_frames_);
+  write_collection(w.output_dir + "/contacts.pvd", contact_frames_);
+}
+
+void VtkOutput::observe(const World& w) {
+  if (w.step % every_ == 0) write_frame(w);
+}
+
+void VtkOutput::finish(const World& w) { write_frame(w); }
+
+}  // namespace polydem

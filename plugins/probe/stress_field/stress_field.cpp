@@ -1,0 +1,88 @@
+#include "stress_field.hpp"
+
+#include <cmath>
+
+#include "core/world.hpp"
+#include "io/atomic_file.hpp"
+
+namespace polydem {
+
+void StressField::observe(const World& w) {
+  if (w.step % p_.every != 0) return;
+  const ParticleStore& b = w.bodies;
+  std::vector<Eigen::Matrix2d> moment(b.size(), Eigen::Matrix2d::Zero());
+  for (const Contact& c : w.contacts.records()) {
+    if (!c.touching) continue;
+    // i receives -force, j receives +force, both at the contact point.
+    moment[c.i] += (c.point - b.position[c.i]) * c.force.transpose();
+    moment[c.j] -= (c.point - b.position[c.j]) * c.force.transpose();
+  }
+  Sample s;
+  double diameters = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.fixed(i)) continue;
+    s.positions.push_back(b.position[i]);
+    s.moments.push_back(moment[i]);
+    diameters += 2 * b.radius[i];
+  }
+  s.mean_diameter = s.positions.empty() ? 0.0 : diameters / static_cast<double>(s.positions.size());
+  samples_.push_back(std::move(s));
+  while (samples_.size() > p_.window) samples_.pop_front();
+}
+
+std::vector<StressCell> StressField::cells(std::size_t& columns) const {
+  columns = 0;
+  if (samples_.empty() || samples_.back().positions.empty()) return {};
+  const Sample& last = samples_.back();
+  const double size = p_.cell.value_or(4 * last.mean_diameter);
+  Vec2 lo = last.positions[0], hi = lo;
+  for (const Vec2& x : last.positions) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  columns = static_cast<std::size_t>(std::floor((hi.x() - lo.x()) / size)) + 1;
+  const std::size_t rows = static_cast<std::size_t>(std::floor((hi.y() - lo.y()) / size)) + 1;
+  std::vector<Eigen::Matrix2d> sum(columns * rows, Eigen::Matrix2d::Zero());
+  std::vector<double> count(columns * rows, 0.0);
+  for (const Sample& s : samples_)
+    for (std::size_t p = 0; p < s.positions.size(); ++p) {
+      const double cx = std::floor((s.positions[p].x() - lo.x()) / size);
+      const double cy = std::floor((s.positions[p].y() - lo.y()) / size);
+      if (cx < 0 || cy < 0 || cx >= static_cast<double>(columns) || cy >= static_cast<double>(rows)) continue;
+      const std::size_t k = static_cast<std::size_t>(cy) * columns + static_cast<std::size_t>(cx);
+      sum[k] += s.moments[p];
+      count[k] += 1;
+    }
+  const double samples = static_cast<double>(samples_.size());
+  std::vector<StressCell> out;
+  for (std::size_t k = 0; k < sum.size(); ++k) {
+    StressCell c;
+    c.centre = lo + size * Vec2(static_cast<double>(k % columns) + 0.5, static_cast<double>(k / columns) + 0.5);
+    const Eigen::Matrix2d m = sum[k] / (samples * size * size);
+    c.stress = 0.5 * (m + m.transpose());
+    const double mean = 0.5 * (c.stress(0, 0) + c.stress(1, 1));
+    const double half = 0.5 * (c.stress(0, 0) - c.stress(1, 1));
+    const double radius = std::hypot(half, c.stress(0, 1));
+    c.s1 = mean + radius;
+    c.s2 = mean - radius;
+    c.angle_degrees = 0.5 * std::atan2(2 * c.stress(0, 1), c.stress(0, 0) - c.stress(1, 1)) * 180 / M_PI;
+    if (c.angle_degrees <= -90) c.angle_degrees += 180;
+    c.particles = count[k] / samples;
+    out.push_back(c);
+  }
+  return out;
+}
+
+void StressField::finish(const World& w) {
+  std::size_t columns = 0;
+  const std::vector<StressCell> grid = cells(columns);
+  write_file_atomically(w.output_dir + "/" + p_.file, [&](std::ostream& out) {
+    out << "x,y,sxx,sxy,syy,s1,s2,angle,particles\n";
+    for (const StressCell& c : grid)
+      out << exact(c.centre.x()) << ',' << exact(c.centre.y()) << ',' << exact(c.stress(0, 0)) << ','
+          << exact(c.stress(0, 1)) << ',' << exact(c.stress(1, 1)) << ',' << exact(c.s1) << ',' << exact(c.s2) << ','
+          << exact(c.angle_degrees) << ',' << exact(c.particles) << '\n';
+  });
+}
+
+}  // namespace polydem

@@ -1,0 +1,51 @@
+#pragma once
+// probe stress_field: the coarse-grained stress tensor on a grid (paper figs 6, 7, 9). Each
+// particle p carries  s_p = - sum over its contacts of (contact point - centre of p) (x) force on p
+// (compression positive); a cell's stress is the sum of its particles' s_p over the cell's area,
+// averaged over the last `window` samples. stress.csv has, per cell, the tensor, its principal
+// values s1 >= s2, the angle of the major axis from x (degrees), and the particle count.
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/stages.hpp"
+#include "core/types.hpp"
+
+namespace polydem {
+
+struct StressFieldParameters {
+  std::optional<double> cell;  // m; default four mean particle diameters
+  long long every = 100;
+  std::size_t window = 50;
+  std::string file = "stress.csv";
+};
+
+struct StressCell {
+  Vec2 centre;
+  Eigen::Matrix2d stress;  // symmetric part, Pa
+  double s1, s2, angle_degrees;
+  double particles;        // mean count in the cell
+};
+
+class StressField final : public Probe {
+ public:
+  explicit StressField(const StressFieldParameters& p) : p_(p) {}
+  void observe(const World& world) override;
+  void finish(const World& world) override;
+  // The grid over the last sample's particles, averaged over the window.
+  std::vector<StressCell> cells(std::size_t& columns) const;
+
+ private:
+  StressFieldParameters p_;
+  struct Sample {
+    std::vector<Vec2> positions;
+    std::vector<Eigen::Matrix2d> moments;  // s_p of each mobile particle
+    double mean_diameter;
+  };
+  std::deque<Sample> samples_;
+};
+
+}  // namespace polydem
