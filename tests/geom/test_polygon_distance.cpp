@@ -9,21 +9,13 @@
 #include <cmath>
 
 #include "geom/shape_generator.hpp"
+#include "support/posed_polygon.hpp"
 
 namespace polydem {
 namespace {
 
-struct Posed {
-  std::vector<Vec2> corners;
-  PolygonView view() const { return {corners.data(), static_cast<int>(corners.size())}; }
-};
-
-Posed place(const std::vector<Vec2>& local, const Vec2& at, double angle) {
-  Posed p;
-  const double c = std::cos(angle), s = std::sin(angle);
-  for (const Vec2& v : local) p.corners.push_back(at + rotate(v, c, s));
-  return p;
-}
+using test::Posed;
+using test::place;
 
 void expect_twins_agree(const Posed& a, const Posed& b, int hint_a, int hint_b, const std::string& what) {
   const PolygonDistance fast = closest_feature_distance(a.view(), b.view(), hint_a, hint_b);

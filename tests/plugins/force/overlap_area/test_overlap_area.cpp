@@ -7,22 +7,15 @@
 #include "force/overlap_area_cgal/cgal_overlap.hpp"
 #include "geom/polygon_overlap.hpp"
 #include "geom/shape_generator.hpp"
+#include "support/posed_polygon.hpp"
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {
 namespace {
 
-struct Posed {
-  std::vector<Vec2> corners;
-  PolygonView view() const { return {corners.data(), static_cast<int>(corners.size())}; }
-};
-
-Posed place(const std::vector<Vec2>& local, const Vec2& at, double angle) {
-  Posed p;
-  for (const Vec2& v : local) p.corners.push_back(at + rotate(v, std::cos(angle), std::sin(angle)));
-  return p;
-}
+using test::Posed;
+using test::place;
 
 TEST(OverlapArea, ClippedAreaMatchesCgalExactArea) {
   Rng rng(99);

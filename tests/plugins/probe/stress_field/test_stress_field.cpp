@@ -10,21 +10,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "support/case_run.hpp"
+#include "support/resting_row.hpp"
 
 namespace polydem {
 namespace {
 
 TEST(StressField, RestingRowCarriesItsWeightAsVerticalStress) {
   const std::string dir = test::temp_dir("stress-row");
-  auto run = test::run_case(R"(timestep 2e-5
-gravity 0 -9.81
-boundary box xlo 0 xhi 1 ylo 0 yhi 1 side_walls no
-source fill_region xlo 0.1 xhi 0.9 ylo 0.001 yhi 0.0231 count 30 radii 0.01 pattern lattice
-force hooke kn 1e6 restitution 0.2 friction 0.5
-probe stress_field cell 0.1 every 100 window 10
-run 20000
-)", 1, dir);
+  auto run = test::resting_row("probe stress_field cell 0.1 every 100 window 10", dir);
   run->sim->finish();
   const World& w = run->world();
   double expected = 0;

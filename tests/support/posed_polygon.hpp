@@ -1,0 +1,23 @@
+#pragma once
+// A convex polygon placed in the world frame, for geometry tests that call the kernels directly.
+#include <cmath>
+#include <vector>
+
+#include "geom/polygon_distance.hpp"
+
+namespace polydem::test {
+
+struct Posed {
+  std::vector<Vec2> corners;
+  PolygonView view() const { return {corners.data(), static_cast<int>(corners.size())}; }
+};
+
+// Body-frame corners turned by `angle` and moved to `at`.
+inline Posed place(const std::vector<Vec2>& local, const Vec2& at, double angle) {
+  Posed p;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (const Vec2& v : local) p.corners.push_back(at + rotate(v, c, s));
+  return p;
+}
+
+}  // namespace polydem::test
