@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "bench.hpp"
 #include "builtin_plugins.hpp"
 #include "case/case_reader.hpp"
 #include "io/atomic_file.hpp"
@@ -23,6 +24,8 @@ const char* const kUsage = R"(polydem - a discrete-element engine for 2D convex 
 usage:
   polydem run CASE [--threads N] [--out DIR] [-var NAME VALUE]... [--check] [--quiet]
   polydem plugins [KIND]
+  polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
+                [--warmup W] [--repeat R]
   polydem --help | --version
 
 run        executes the case file CASE (LAMMPS style: one command per line, '#' comments,
@@ -34,6 +37,9 @@ run        executes the case file CASE (LAMMPS style: one command per line, '#' 
   --quiet         no progress bar or log lines
 plugins    lists every plugin of every kind (or of KIND: broadphase, narrowphase, force,
            integrator, source, boundary, probe, output) with parameters, units and defaults
+bench      times the full pipeline on a dense packing (default 4500 heptagons, 1000 steps after
+           10000 of warm-up in which the packing settles, 3 repetitions) and prints JSON: particle_steps_per_second (median),
+           the best, every repetition, the stage breakdown, the machine's cores
 
 Every run writes into its output directory:
   final.csv      id,x,y,angle,vx,vy,omega per particle in id order, round-trip exact
@@ -203,5 +209,6 @@ int main(int argc, char** argv) {
   }
   if (command == "run") return run_command(argc, argv);
   if (command == "plugins") return plugins_command(argc, argv);
+  if (command == "bench") return bench_command(argc, argv);
   usage_error("unknown command '" + command + "'");
 }

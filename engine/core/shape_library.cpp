@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace polydem {
 
@@ -78,13 +79,18 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
 }
 
 std::uint32_t ShapeLibrary::add(Shape shape) {
-  for (std::size_t k = 0; k < shapes_.size(); ++k) {
-    const Shape& s = shapes_[k];
-    if (s.kind == shape.kind && s.radius == shape.radius && s.vertices == shape.vertices)
-      return static_cast<std::uint32_t>(k);
+  std::uint64_t key;
+  std::memcpy(&key, &shape.radius, sizeof key);
+  key ^= (static_cast<std::uint64_t>(shape.vertices.size()) << 56) ^ static_cast<std::uint64_t>(shape.kind);
+  auto [first, last] = index_.equal_range(key);
+  for (auto it = first; it != last; ++it) {
+    const Shape& s = shapes_[it->second];
+    if (s.kind == shape.kind && s.radius == shape.radius && s.vertices == shape.vertices) return it->second;
   }
   shapes_.push_back(std::move(shape));
-  return static_cast<std::uint32_t>(shapes_.size() - 1);
+  const auto index = static_cast<std::uint32_t>(shapes_.size() - 1);
+  index_.emplace(key, index);
+  return index;
 }
 
 }  // namespace polydem

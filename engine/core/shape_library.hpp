@@ -3,6 +3,7 @@
 // size classes store two shapes. A particle refers to its shape by index.
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "types.hpp"
@@ -40,12 +41,15 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out = nullptr);
 class ShapeLibrary {
  public:
   // Returns the index of an identical shape if one exists, so equal particles share one entry.
+  // Found through a hash of the size and corner count, so adding N distinct shapes (roundish
+  // polygons are each their own) stays O(N).
   std::uint32_t add(Shape shape);
   const Shape& operator[](std::uint32_t index) const { return shapes_[index]; }
   std::size_t size() const { return shapes_.size(); }
 
  private:
   std::vector<Shape> shapes_;
+  std::unordered_multimap<std::uint64_t, std::uint32_t> index_;
 };
 
 }  // namespace polydem

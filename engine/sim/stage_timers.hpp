@@ -21,6 +21,7 @@ class StageTimers {
     last_ = now;
   }
   double seconds(std::size_t part) const { return seconds_[part]; }
+  void add(std::size_t part, double seconds) { seconds_[part] += seconds; }
   double total() const {
     double t = 0;
     for (double s : seconds_) t += s;

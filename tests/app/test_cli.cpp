@@ -128,5 +128,16 @@ run 2
   EXPECT_NE(r.output.find("warning: timestep 0.001 s is above the stable estimate"), std::string::npos) << r.output;
 }
 
+TEST(Cli, BenchPrintsItsJson) {
+  // Benchmarks measure; this only checks that the command works and says what it measured.
+  Result r = polydem("bench --shape 5-gon --particles 200 --steps 20 --warmup 50 --repeat 2 --threads 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* key : {"\"shape\": \"5-gon\"", "\"particles\": 200", "\"threads\": 2", "\"steps\": 20",
+                          "\"particle_steps_per_second\"", "\"contacts\"", "\"stage_seconds\"", "\"cores\""})
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
+  EXPECT_EQ(polydem("bench --shape cube").status, 2);
+  EXPECT_EQ(polydem("bench --particles 1").status, 2);
+}
+
 }  // namespace
 }  // namespace polydem

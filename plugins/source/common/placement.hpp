@@ -6,6 +6,7 @@
 
 namespace polydem {
 
-bool circle_is_free(const World& world, const Vec2& centre, double radius);
+// Checks the bodies with store index below `checked` (all of them by default).
+bool circle_is_free(const World& world, const Vec2& centre, double radius, std::size_t checked = ~std::size_t{0});
 
 }  // namespace polydem

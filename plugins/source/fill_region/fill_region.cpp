@@ -28,13 +28,23 @@ void FillRegion::insert(World& world) {
     world.bodies.add(body, world.shapes, world.time);
     ++placed;
   };
-  if (p_.lattice) {
-    // Square lattice of pitch 2.1 r_max from the lower left corner, row by row.
-    const double pitch = 2.1 * r_max;
-    for (double y = p_.lo.y() + r_max; y <= p_.hi.y() - r_max && placed < p_.count; y += pitch)
-      for (double x = p_.lo.x() + r_max; x <= p_.hi.x() - r_max && placed < p_.count; x += pitch) {
-        if (circle_is_free(world, Vec2(x, y), p_.mix.radii[classes[placed]])) add(Vec2(x, y), classes[placed]);
+  if (p_.pattern != FillRegionParameters::Pattern::Random) {
+    // Row by row from the lower left corner; hexagonal rows are shifted by half a pitch. The
+    // hexagonal pitch keeps a relative 1e-9 apart, so that rounding never makes neighbours overlap.
+    const bool hexagonal = p_.pattern == FillRegionParameters::Pattern::Hexagonal;
+    const double pitch = (hexagonal ? 2.0 * (1 + 1e-9) : 2.1) * r_max;
+    const double row_pitch = hexagonal ? pitch * std::sqrt(3.0) / 2 : pitch;
+    const std::size_t before = world.bodies.size();
+    for (long row = 0; placed < p_.count; ++row) {
+      const double y = p_.lo.y() + r_max + static_cast<double>(row) * row_pitch;
+      if (y > p_.hi.y() - r_max) break;
+      const double shift = hexagonal && row % 2 ? 0.5 * pitch : 0.0;
+      for (long column = 0; placed < p_.count; ++column) {
+        const double x = p_.lo.x() + r_max + shift + static_cast<double>(column) * pitch;
+        if (x > p_.hi.x() - r_max) break;
+        if (circle_is_free(world, Vec2(x, y), p_.mix.radii[classes[placed]], before)) add(Vec2(x, y), classes[placed]);
       }
+    }
   } else {
     constexpr int kTries = 2000;
     for (long long k = 0; k < p_.count; ++k) {
@@ -53,7 +63,7 @@ void FillRegion::insert(World& world) {
   if (placed < p_.count)
     throw std::runtime_error("placed only " + std::to_string(placed) + " of " + std::to_string(p_.count) +
                              " particles in the region without overlap; enlarge the region, lower 'count'" +
-                             (p_.lattice ? "" : " or try 'pattern lattice'"));
+                             (p_.pattern == FillRegionParameters::Pattern::Random ? " or try 'pattern hexagonal'" : ""));
 }
 
 }  // namespace polydem

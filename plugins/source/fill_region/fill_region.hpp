@@ -1,7 +1,10 @@
 #pragma once
 // source fill_region: places `count` particles (discs or polygons) in a rectangle once, when its
-// line is executed: on a square lattice, or at random without overlap (with the walls and with
-// each other; polygons are kept apart by their bounding circles), polygons at random angles.
+// line is executed: at random without overlap (with the walls and with each other; polygons are
+// kept apart by their bounding circles), or on a lattice: square (pitch 2.1 r_max) or hexagonal
+// (pitch 2 r_max, the densest: bounding circles of the largest size touch), polygons at random
+// angles. Lattice sites cannot overlap each other, so only what existed before is checked:
+// O(count x bodies before), fast enough for the 64k-particle benchmarks.
 // Sizes are drawn from a list of radii with number fractions; everything is seeded.
 #include "core/stages.hpp"
 #include "core/types.hpp"
@@ -13,7 +16,7 @@ struct FillRegionParameters {
   Vec2 lo{0, 0}, hi{1, 1};
   long long count = 1;
   ParticleMix mix;
-  bool lattice = false;
+  enum class Pattern { Random, Square, Hexagonal } pattern = Pattern::Random;
   Vec2 velocity{0, 0};
 };
 

@@ -14,7 +14,7 @@ void register_fill_region(Registry& registry) {
       {"ylo", ParamType::Real, std::nullopt, "m", "bottom of the region", {}, {}, {}},
       {"yhi", ParamType::Real, std::nullopt, "m", "top of the region", {}, {}, {}},
       {"count", ParamType::Integer, std::nullopt, "", "number of particles", {}, 1.0, 1e8},
-      {"pattern", ParamType::Choice, "random", "", "where the particles go", {"random", "lattice"}, {}, {}},
+      {"pattern", ParamType::Choice, "random", "", "where the particles go (lattice: square)", {"random", "lattice", "hexagonal"}, {}, {}},
       {"vx", ParamType::Real, "0", "m/s", "initial velocity, x", {}, {}, {}},
       {"vy", ParamType::Real, "0", "m/s", "initial velocity, y", {}, {}, {}},
   };
@@ -30,7 +30,10 @@ void register_fill_region(Registry& registry) {
     for (double r : f.mix.radii)
       if (2 * r > f.hi.x() - f.lo.x() || 2 * r > f.hi.y() - f.lo.y())
         throw ParamError("radii", "a particle of radius " + std::to_string(r) + " does not fit in the region");
-    f.lattice = p.text("pattern") == "lattice";
+    const std::string& pattern = p.text("pattern");
+    f.pattern = pattern == "lattice"     ? FillRegionParameters::Pattern::Square
+                : pattern == "hexagonal" ? FillRegionParameters::Pattern::Hexagonal
+                                         : FillRegionParameters::Pattern::Random;
     f.velocity = Vec2(p.real("vx"), p.real("vy"));
     return std::make_unique<FillRegion>(f);
   };

@@ -2,6 +2,8 @@
 // walls too), by the size fractions, the same for the same seed; and says so when it cannot.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "geom/disc_contacts.hpp"
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
@@ -56,6 +58,20 @@ TEST(FillRegion, LatticeAndSeeds) {
   auto c = test::run_case(random, 1, ".", {{"s", "2"}});
   EXPECT_EQ(state_hash(a->world().bodies), state_hash(b->world().bodies));
   EXPECT_NE(state_hash(a->world().bodies), state_hash(c->world().bodies));
+}
+
+TEST(FillRegion, HexagonalPackingIsDenseAndOverlapFree) {
+  // 2 r pitch, rows sqrt(3) r apart: 10 and 9 per row by turns, 11 rows in 0.2 m for r = 0.01.
+  auto run = test::run_case("timestep 1e-4\nsource fill_region xlo 0 xhi 0.2001 ylo 0 yhi 0.2001 count 105 "
+                            "radii 0.01 pattern hexagonal\n");
+  const World& w = run->world();
+  EXPECT_EQ(w.bodies.mobile_count(), 105u);
+  expect_no_overlaps(w);
+  EXPECT_NEAR(w.bodies.position[10].y() - w.bodies.position[0].y(), std::sqrt(3.0) * 0.01, 1e-10);
+  EXPECT_NEAR(w.bodies.position[10].x() - w.bodies.position[0].x(), 0.01, 1e-10);  // shifted half a pitch
+  EXPECT_THROW(test::run_case("timestep 1e-4\nsource fill_region xlo 0 xhi 0.2001 ylo 0 yhi 0.2001 count 106 "
+                              "radii 0.01 pattern hexagonal\n"),
+               CaseError);  // one more than fits
 }
 
 TEST(FillRegion, TooManyDiscsIsAnErrorAtTheSourceLine) {

@@ -1,0 +1,156 @@
+#include "bench.hpp"
+
+// A dense hexagonal packing of N particles in a box under gravity, the same stages as the heap
+// cases (polygons: sweep_and_prune, closest_feature, overlap_area, gear 3; discs: hooke and
+// velocity_verlet as the peer codes use). After a warm-up in which the packing settles into
+// contact (a hexagonal lattice takes about 10000 steps, 0.2 s, to reach ~1.8 contacts per
+// particle), the same S steps are timed `repeat` times in a row; the JSON gives every repetition,
+// the median and the best, and the stage breakdown of the best. Case reading and packing are
+// excluded from the timings; no output is written.
+#include <algorithm>
+#include <boost/thread/thread.hpp>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "builtin_plugins.hpp"
+#include "case/case_reader.hpp"
+#include "io/atomic_file.hpp"
+#include "sched/thread_pool.hpp"
+#include "sim/simulation.hpp"
+
+namespace polydem {
+namespace {
+
+[[noreturn]] void bench_usage(const std::string& message) {
+  std::cerr << "polydem bench: " << message
+            << "\nusage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
+               " [--warmup W] [--repeat R]\n";
+  std::exit(2);
+}
+
+long parse_count(const std::string& option, const std::string& value, long min, long max) {
+  char* end = nullptr;
+  const long n = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || n < min || n > max)
+    bench_usage(option + " expects a whole number from " + std::to_string(min) + " to " + std::to_string(max) +
+                ", got '" + value + "'");
+  return n;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+std::string json_text(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return out + "\"";
+}
+
+// The case text of the packing: square-ish, a floor and two walls, hexagonal rows.
+std::string packing_case(const std::string& shape, long particles, int corners) {
+  const double r = 0.005;
+  const long per_row = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(particles)))));
+  const long rows = (particles + per_row - 1) / per_row;
+  const double width = (static_cast<double>(per_row) + 0.5) * 2 * r;
+  const double height = (static_cast<double>(rows) + 1) * std::sqrt(3.0) * r + 2 * r;
+  const bool disc = shape == "disc";
+  std::ostringstream c;
+  c << "timestep " << (disc ? "5e-5" : "2e-5") << "\ngravity 0 -9.81\n"
+    << "boundary box xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height + 0.1) << "\n"
+    << "source fill_region xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height) << " count " << particles
+    << " pattern hexagonal radii " << (disc ? "0.0045,0.005" : "0.005") << " seed 1";
+  if (!disc) c << " shape roundish corners " << corners;
+  c << "\nbroadphase sweep_and_prune\nnarrowphase closest_feature\n";
+  if (disc) c << "force hooke kn 1e6 restitution 0.5 friction 0.5\nintegrator velocity_verlet\n";
+  else c << "force overlap_area modulus 1e7 damping 0.3 friction 0.5\nintegrator gear order 3\n";
+  return c.str();
+}
+
+}  // namespace
+
+int bench_command(int argc, char** argv) {
+  std::string shape = "heptagon";
+  long particles = 4500, steps = 1000, warmup = 10000, repeat = 3;
+  unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= argc) bench_usage(a + " needs a value");
+      return argv[++k];
+    };
+    if (a == "--shape") shape = value();
+    else if (a == "--particles") particles = parse_count(a, value(), 2, 10000000);
+    else if (a == "--threads") threads = static_cast<unsigned>(parse_count(a, value(), 1, 1024));
+    else if (a == "--steps") steps = parse_count(a, value(), 1, 100000000);
+    else if (a == "--warmup") warmup = parse_count(a, value(), 0, 100000000);
+    else if (a == "--repeat") repeat = parse_count(a, value(), 1, 1000);
+    else bench_usage("unknown option '" + a + "'");
+  }
+  int corners = 7;
+  if (shape != "disc" && shape != "heptagon") {
+    const std::size_t dash = shape.find("-gon");
+    if (dash == std::string::npos || dash + 4 != shape.size()) bench_usage("--shape is heptagon, disc or N-gon (e.g. 5-gon)");
+    corners = static_cast<int>(parse_count("--shape", shape.substr(0, dash), 3, kMaxPolygonCorners));
+  }
+
+  Registry registry;
+  register_builtin_plugins(registry);
+  ThreadPoolTaskSystem tasks(threads);
+  Simulation sim(registry, tasks);
+  CaseScript script = read_case_text(packing_case(shape, particles, corners), "bench", {}, registry);
+  sim.execute(script, nullptr);
+  sim.run(warmup, warmup, nullptr);
+
+  struct Timing {
+    double wall;
+    StageTimers stages;
+  };
+  std::vector<Timing> timings;
+  for (long r = 0; r < repeat; ++r) {
+    const StageTimers before = sim.timers();
+    const auto start = std::chrono::steady_clock::now();
+    sim.run(steps, steps, nullptr);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    StageTimers spent;
+    for (std::size_t k = 0; k < kStageParts; ++k) spent.add(k, sim.timers().seconds(k) - before.seconds(k));
+    timings.push_back({wall, spent});
+  }
+  std::vector<double> walls;
+  for (const Timing& t : timings) walls.push_back(t.wall);
+  std::sort(walls.begin(), walls.end());
+  const double median = walls[walls.size() / 2];
+  const auto best = std::min_element(timings.begin(), timings.end(), [](const Timing& a, const Timing& b) { return a.wall < b.wall; });
+  std::size_t contacts = 0;
+  for (const Contact& c : sim.world().contacts.records()) contacts += c.touching;
+  const double n = static_cast<double>(sim.world().bodies.mobile_count());
+
+  std::ostringstream out;
+  out << "{\n  \"shape\": " << json_text(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
+      << ",\n  \"threads\": " << threads << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
+      << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
+      << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)
+      << ",\n  \"particle_steps_per_second\": " << exact(n * steps / median)
+      << ",\n  \"best_particle_steps_per_second\": " << exact(n * steps / best->wall)
+      << ",\n  \"wall_seconds\": [";
+  for (std::size_t k = 0; k < timings.size(); ++k) out << (k ? ", " : "") << exact(timings[k].wall);
+  out << "],\n  \"median_wall_seconds\": " << exact(median) << ",\n  \"best_wall_seconds\": " << exact(best->wall)
+      << ",\n  \"stage_seconds\": {";
+  for (std::size_t k = 0; k < kStageParts; ++k)
+    out << (k ? ", " : "") << json_text(kStagePartNames[k]) << ": " << exact(best->stages.seconds(k));
+  out << "},\n  \"cores\": " << boost::thread::hardware_concurrency() << ",\n  \"cpu\": " << json_text(cpu_model())
+      << "\n}\n";
+  std::cout << out.str();
+  return 0;
+}
+
+}  // namespace polydem
