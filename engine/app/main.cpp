@@ -47,7 +47,8 @@ Every run writes into its output directory:
                  stage_seconds, state_hash, ...
 and whatever the case's probes and outputs write.
 
-exit status: 0 done, 1 the case or the run failed (the message says where), 2 bad usage
+exit status: 0 done, 1 the case or the run failed (the message says where), 2 bad usage,
+3 stopped by SIGINT/SIGTERM (Ctrl-C) after a finished step, with every output written
 )";
 
 struct RunOptions {
@@ -145,6 +146,7 @@ int run_command(int argc, char** argv) {
   if (!o.quiet)
     std::cerr << "polydem: " << o.case_path << ", " << script.total_steps() << " steps on " << o.threads
               << " thread" << (o.threads > 1 ? "s" : "") << ", output in " << o.out_dir << "/\n";
+  watch_stop_signals();
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   try {
@@ -165,6 +167,12 @@ int run_command(int argc, char** argv) {
     return 1;
   }
   if (!o.quiet) print_stage_table(sim, wall);
+  if (sim.interrupted()) {
+    std::cerr << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
+              << sim.world().time << " s); all outputs in " << o.out_dir
+              << "/ are complete for that step. There are no checkpoints yet: running the case again starts over.\n";
+    return kExitInterrupted;
+  }
   if (status == 0 && !o.quiet)
     std::cerr << "polydem: done: " << sim.world().bodies.mobile_count() << " particles, " << sim.steps_run()
               << " steps in " << std::setprecision(3) << wall << " s; state hash "

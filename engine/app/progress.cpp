@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <csignal>
+
 #include <string>
 
 #include "core/world.hpp"
@@ -16,7 +18,26 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int signal) {
+  if (g_signal != 0) {  // asked twice: stop now
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
+  g_signal = signal;
+}
+
 }  // namespace
+
+void watch_stop_signals() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+int stop_signal() { return g_signal; }
+
+bool ProgressMonitor::stop_requested() const { return g_signal != 0; }
 
 ProgressMonitor::ProgressMonitor(bool quiet)
     : quiet_(quiet), terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()), last_(start_) {}

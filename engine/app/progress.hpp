@@ -8,10 +8,18 @@
 
 namespace polydem {
 
+// Installs handlers for SIGINT and SIGTERM that only raise a flag: the run stops after the step
+// it is in, writes everything, and exits with kExitInterrupted. A second signal kills at once.
+void watch_stop_signals();
+int stop_signal();  // the signal received, 0 if none
+inline constexpr int kExitInterrupted = 3;
+
 class ProgressMonitor final : public RunMonitor {
  public:
   explicit ProgressMonitor(bool quiet);
   void step_done(const World& world, long long done, long long total) override;
+  // True once SIGINT or SIGTERM has arrived (see watch_stop_signals).
+  bool stop_requested() const override;
   void end();  // finishes the bar's line
 
  private:

@@ -105,6 +105,7 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
     out << "  \"contacts\": " << touching << ",\n";
     out << "  \"candidate_pairs\": " << w.contacts.size() << ",\n";
     out << "  \"removed_particles\": " << w.removed_particles << ",\n";
+    out << "  \"interrupted\": " << (sim.interrupted() ? "true" : "false") << ",\n";
     if (sim.settle_requested()) {
       out << "  \"settled\": " << (sim.settled_time() ? "true" : "false") << ",\n";
       out << "  \"settled_time\": " << (sim.settled_time() ? json_number(*sim.settled_time()) : "null") << ",\n";

@@ -84,7 +84,10 @@ void Simulation::ensure_core_stages() {
 
 void Simulation::execute(CaseScript& script, RunMonitor* monitor) {
   const long long total = script.total_steps();
-  for (Command& c : script.commands) execute(c, total, monitor);
+  for (Command& c : script.commands) {
+    if (interrupted_) return;
+    execute(c, total, monitor);
+  }
 }
 
 void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor) {
@@ -148,7 +151,13 @@ bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
   for (long long k = 0; k < steps && !settled; ++k) {
     step();
     ++steps_run_;
-    if (monitor) monitor->step_done(world_, steps_run_, total_steps);
+    if (monitor) {
+      monitor->step_done(world_, steps_run_, total_steps);
+      if (monitor->stop_requested()) {
+        interrupted_ = true;
+        break;
+      }
+    }
     if (!settle || world_.step % 100 != 0) continue;
     bool pouring = false;
     for (const auto& s : sources_) pouring = pouring || !s->done();
@@ -163,7 +172,7 @@ bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
       inform("settled at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) + " s)");
     }
   }
-  if (settle && !settled)
+  if (settle && !settled && !interrupted_)
     warn("not settled after " + std::to_string(steps) + " steps (t = " + fmt(world_.time) +
          " s): raise the step count, or the damping, or loosen 'tolerance'");
   check_state();

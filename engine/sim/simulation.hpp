@@ -29,6 +29,9 @@ class RunMonitor {
  public:
   virtual ~RunMonitor() = default;
   virtual void step_done(const World& world, long long done, long long total) = 0;
+  // Asked after every step: true ends the run there (after a finished step) and skips the
+  // rest of the case, as on Ctrl-C.
+  virtual bool stop_requested() const { return false; }
 };
 
 class Simulation {
@@ -57,6 +60,8 @@ class Simulation {
   // When the last `run ... until settled` settled (s), if it did.
   std::optional<double> settled_time() const { return settled_time_; }
   bool settle_requested() const { return settle_requested_; }
+  // Whether a monitor stopped the run before the case was done.
+  bool interrupted() const { return interrupted_; }
   // Lets probes and outputs write their files; call once, at the end.
   void finish();
 
@@ -97,6 +102,7 @@ class Simulation {
   bool observed_start_ = false;
   std::optional<double> settled_time_;
   bool settle_requested_ = false;
+  bool interrupted_ = false;
 };
 
 }  // namespace polydem

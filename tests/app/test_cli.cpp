@@ -17,9 +17,9 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result polydem(const std::string& args) {
-  const std::string command = std::string(POLYDEM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// Runs a shell command line (backgrounding and signals allowed); both streams, and the status.
+Result shell(const std::string& line) {
+  FILE* pipe = popen(("{ " + line + "; } 2>&1").c_str(), "r");
   std::string out;
   char buf[4096];
   std::size_t n;
@@ -27,6 +27,8 @@ Result polydem(const std::string& args) {
   const int raw = pclose(pipe);
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
 }
+
+Result polydem(const std::string& args) { return shell(std::string(POLYDEM_BINARY) + " " + args); }
 
 std::string write_case(const std::string& dir, const std::string& text) {
   const std::string path = dir + "/c.case";
@@ -126,6 +128,32 @@ run 2
   Result r = polydem("run " + c + " --out " + dir + "/out --quiet");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("warning: timestep 0.001 s is above the stable estimate"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SigintStopsAfterAStepWithEveryOutputWritten) {
+  const std::string dir = test::temp_dir("cli-sigint");
+  const std::string c = write_case(dir, R"(timestep 2e-5
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.2 ylo 0 yhi 0.4
+source fill_region xlo 0 xhi 0.2 ylo 0 yhi 0.3 count 200 shape roundish radii 0.005 seed 1
+force overlap_area
+output vtk every 500
+output thermo every 500
+probe base_pressure every 100
+run 100000000
+)");
+  // Started in the background, interrupted after a second, as a user's Ctrl-C would.
+  const std::string script = std::string(POLYDEM_BINARY) + " run " + c + " --out " + dir +
+                             "/out --quiet & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo exit=$?";
+  Result r = shell(script);
+  EXPECT_NE(r.output.find("exit=3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopped by signal 2 after step"), std::string::npos) << r.output;
+  const std::string summary = slurp(dir + "/out/summary.json");
+  EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos) << summary;
+  const std::string final_csv = slurp(dir + "/out/final.csv");
+  EXPECT_EQ(std::count(final_csv.begin(), final_csv.end(), '\n'), 201);
+  EXPECT_FALSE(slurp(dir + "/out/base_pressure.csv").empty()) << "probes finished too";
+  EXPECT_NE(slurp(dir + "/out/particles.pvd").find("</VTKFile>"), std::string::npos);
 }
 
 TEST(Cli, BenchPrintsItsJson) {
