@@ -6,6 +6,7 @@
 
 #include "core/params.hpp"
 #include "core/world.hpp"
+#include "force/common/stable_timestep.hpp"
 #include "force/common/tangential_spring.hpp"
 #include "sched/task_system.hpp"
 
@@ -73,10 +74,7 @@ void HookeForce::compute(World& world, TaskSystem& tasks) {
 }
 
 double HookeForce::stable_timestep(const World& world) const {
-  double m_min = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < world.bodies.size(); ++i)
-    if (!world.bodies.fixed(i)) m_min = std::min(m_min, world.bodies.mass[i]);
-  return std::isfinite(m_min) ? 0.1 * M_PI * std::sqrt(m_min / p_.kn) : std::numeric_limits<double>::infinity();
+  return rule_of_thumb_timestep(world, p_.kn);
 }
 
 double HookeForce::stored_energy(const World& world) const {

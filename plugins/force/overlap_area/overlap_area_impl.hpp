@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/world.hpp"
+#include "force/common/stable_timestep.hpp"
 #include "force/common/tangential_spring.hpp"
 #include "overlap_area.hpp"
 #include "sched/task_system.hpp"
@@ -114,10 +115,7 @@ void OverlapAreaForce<Clip>::compute(World& world, TaskSystem& tasks) {
 
 template <OverlapPolygonFn Clip>
 double OverlapAreaForce<Clip>::stable_timestep(const World& world) const {
-  double m_min = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < world.bodies.size(); ++i)
-    if (!world.bodies.fixed(i)) m_min = std::min(m_min, world.bodies.mass[i]);
-  return std::isfinite(m_min) ? 0.1 * M_PI * std::sqrt(m_min / p_.modulus) : std::numeric_limits<double>::infinity();
+  return rule_of_thumb_timestep(world, p_.modulus);
 }
 
 template <OverlapPolygonFn Clip>
