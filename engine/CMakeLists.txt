@@ -19,6 +19,8 @@ add_library(polydem_engine SHARED
   io/atomic_file.cpp
   io/run_report.cpp
   io/csv_series.cpp
+  io/json_text.cpp
+  export/model_export.cpp
 )
 target_include_directories(polydem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(polydem_engine PUBLIC Eigen3::Eigen Boost::thread Threads::Threads ${CMAKE_DL_LIBS})

@@ -17,6 +17,7 @@ void register_gear(Registry&);
 void register_fill_region(Registry&);
 void register_point_source(Registry&);
 void register_rain(Registry&);
+void register_particle(Registry&);
 void register_box(Registry&);
 void register_drain(Registry&);
 void register_wall_force(Registry&);
@@ -41,6 +42,7 @@ void register_builtin_plugins(Registry& registry) {
   register_fill_region(registry);      // source
   register_point_source(registry);     // source
   register_rain(registry);             // source
+  register_particle(registry);         // source
   register_box(registry);              // boundary
   register_drain(registry);            // boundary
   register_wall_force(registry);       // probe

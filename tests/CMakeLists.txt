@@ -26,6 +26,8 @@ add_executable(polydem_tests
   plugins/source/fill_region/test_fill_region.cpp
   plugins/source/point_source/test_point_source.cpp
   plugins/source/rain/test_rain.cpp
+  plugins/source/particle/test_particle.cpp
+  export/test_model_export.cpp
   plugins/boundary/drain/test_drain.cpp
   plugins/output/vtk/test_vtk_output.cpp
   plugins/probe/base_pressure/test_base_pressure.cpp

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench.hpp"
+#include "export_command.hpp"
 #include "builtin_plugins.hpp"
 #include "case/case_reader.hpp"
 #include "io/atomic_file.hpp"
@@ -24,6 +25,7 @@ const char* const kUsage = R"(polydem - a discrete-element engine for 2D convex 
 usage:
   polydem run CASE [--threads N] [--out DIR] [-var NAME VALUE]... [--check] [--quiet]
   polydem plugins [KIND]
+  polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
   polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
                 [--warmup W] [--repeat R]
   polydem --help | --version
@@ -37,6 +39,9 @@ run        executes the case file CASE (LAMMPS style: one command per line, '#' 
   --quiet         no progress bar or log lines
 plugins    lists every plugin of every kind (or of KIND: broadphase, narrowphase, force,
            integrator, source, boundary, probe, output) with parameters, units and defaults
+export     writes the case as a model every DEM code can run (DIR/model.json) and, with a
+           peer's name, that code's deck: the same particles, walls, contact law, time step
+           (see 'polydem export --help' and validation/README.md)
 bench      times the full pipeline on a dense packing (default 4500 heptagons, 1000 steps after
            10000 of warm-up in which the packing settles, 3 repetitions) and prints JSON: particle_steps_per_second (median),
            the best, every repetition, the stage breakdown, the machine's cores
@@ -218,5 +223,6 @@ int main(int argc, char** argv) {
   if (command == "run") return run_command(argc, argv);
   if (command == "plugins") return plugins_command(argc, argv);
   if (command == "bench") return bench_command(argc, argv);
+  if (command == "export") return export_command(argc, argv);
   usage_error("unknown command '" + command + "'");
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "contact_table.hpp"
+#include "exported_system.hpp"
 #include "shape_library.hpp"
 
 namespace polydem {
@@ -50,6 +51,8 @@ class ForceLaw : public Stage {
   virtual double stored_energy(const World& world) const = 0;
   // Whether the law models contacts between these two kinds of shape.
   virtual bool handles(ShapeKind /*a*/, ShapeKind /*b*/) const { return true; }
+  // The law for `polydem export`, if other codes have its counterpart.
+  virtual std::optional<ExportedLaw> exported() const { return std::nullopt; }
 };
 
 // Advances the mobile bodies: predict before the forces, correct after them.
@@ -67,6 +70,12 @@ class Source : public Stage {
   virtual void insert(World& world) = 0;
   // Whether the source has nothing more to insert (a heap is not settled while it pours).
   virtual bool done() const { return true; }
+  // For `polydem export`: appends what insert() would add in the steps from world.step up to
+  // `last_step` (exclusive) if no spot were ever busy, without changing the source. Returns
+  // false if the source cannot say in advance; a source that is done() has nothing to plan.
+  virtual bool plan(const World& /*world*/, long long /*last_step*/, std::vector<PlannedInsertion>& /*out*/) const {
+    return done();
+  }
 };
 
 // Walls and floors: creates its fixed bodies once, may move them every step.
@@ -74,6 +83,9 @@ class Boundary : public Stage {
  public:
   virtual void create(World& world) = 0;
   virtual void update(World& /*world*/) {}
+  // For `polydem export`: appends the walls as half-planes and the removal limits. Returns
+  // false if the boundary has no such description (then the case cannot be exported).
+  virtual bool describe(std::vector<WallPlane>& /*walls*/, DomainLimits& /*limits*/) const { return false; }
 };
 
 // Called after every step; decides itself when to act, and writes its files in finish.

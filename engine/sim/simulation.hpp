@@ -67,6 +67,10 @@ class Simulation {
 
   const StageTimers& timers() const { return timers_; }
   long long steps_run() const { return steps_run_; }
+  // The stages, for `polydem export` (which sets a case up without running it).
+  const std::vector<std::unique_ptr<Source>>& sources() const { return sources_; }
+  const std::vector<std::unique_ptr<Boundary>>& boundaries() const { return boundaries_; }
+  const ForceLaw* force() const { return force_.get(); }
   // Names of the plugins in use, by kind, for the summary.
   std::vector<std::pair<std::string, std::string>> pipeline() const;
 

@@ -17,6 +17,7 @@ class BoxBoundary final : public Boundary {
  public:
   explicit BoxBoundary(const BoxParameters& p) : p_(p) {}
   void create(World& world) override;
+  bool describe(std::vector<WallPlane>& walls, DomainLimits& limits) const override;
 
  private:
   BoxParameters p_;

@@ -18,6 +18,12 @@ class Drain final : public Boundary {
   explicit Drain(const DrainParameters& p) : p_(p) {}
   void create(World&) override {}
   void update(World& world) override;
+  bool describe(std::vector<WallPlane>&, DomainLimits& limits) const override {
+    limits.below = p_.below;
+    limits.left = p_.left;
+    limits.right = p_.right;
+    return true;
+  }
 
  private:
   DrainParameters p_;

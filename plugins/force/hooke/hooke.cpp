@@ -73,6 +73,15 @@ void HookeForce::compute(World& world, TaskSystem& tasks) {
   });
 }
 
+std::optional<ExportedLaw> HookeForce::exported() const {
+  ExportedLaw law{"hooke", {{"kn", p_.kn}, {"kt", p_.kt}, {"friction", p_.friction}},
+                  {{"tangential_damping", p_.tangential_damping}}};
+  // Exactly one of the two damping forms, so a reader cannot take the wrong one.
+  if (p_.gamma_n >= 0) law.numbers.emplace_back("gamma_n", p_.gamma_n);
+  else law.numbers.emplace_back("damping_ratio", p_.damping_ratio);
+  return law;
+}
+
 double HookeForce::stable_timestep(const World& world) const {
   return rule_of_thumb_timestep(world, p_.kn);
 }

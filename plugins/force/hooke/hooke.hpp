@@ -41,6 +41,7 @@ class HookeForce final : public ForceLaw {
     return a == ShapeKind::Disc || b == ShapeKind::Disc;
   }
   const HookeParameters& parameters() const { return p_; }
+  std::optional<ExportedLaw> exported() const override;
 
  private:
   HookeParameters p_;

@@ -33,14 +33,20 @@ ParticleMix particle_mix_from(const ParamSet& p) {
   double total = 0;
   for (double f : fractions) m.cumulative.push_back(total += f);
   if (!(total > 0)) throw ParamError("fractions", "'fractions' must not all be zero");
-  const std::string& kind = p.text("shape");
-  m.shape.kind = kind == "disc" ? ShapeRecipe::Disc : kind == "regular" ? ShapeRecipe::Regular : ShapeRecipe::Roundish;
-  m.shape.corners = static_cast<int>(p.integer("corners"));
-  m.shape.aspect = p.real("aspect");
-  m.shape.jitter = p.real("jitter");
+  m.shape = shape_recipe_from(p);
   m.density = p.real("density");
   m.seed = static_cast<std::uint64_t>(p.integer("seed"));
   return m;
+}
+
+ShapeRecipe shape_recipe_from(const ParamSet& p) {
+  ShapeRecipe r;
+  const std::string& kind = p.text("shape");
+  r.kind = kind == "disc" ? ShapeRecipe::Disc : kind == "regular" ? ShapeRecipe::Regular : ShapeRecipe::Roundish;
+  r.corners = static_cast<int>(p.integer("corners"));
+  r.aspect = p.real("aspect");
+  r.jitter = p.real("jitter");
+  return r;
 }
 
 Shape make_shape(const ShapeRecipe& recipe, double radius, Rng& rng) {

@@ -35,6 +35,8 @@ struct ParticleMix {
 // The keys above, for a source's parameter list, and their checked values.
 std::vector<ParamSpec> particle_mix_params();
 ParticleMix particle_mix_from(const ParamSet& params);
+// Just the shape keys (shape, corners, aspect, jitter), for sources that make one particle.
+ShapeRecipe shape_recipe_from(const ParamSet& params);
 
 // A shape of the recipe with the given radius; `rng` draws roundish corners.
 Shape make_shape(const ShapeRecipe& recipe, double radius, Rng& rng);

@@ -9,6 +9,12 @@ namespace polydem {
 
 PointSource::PointSource(const PointSourceParameters& p) : p_(p), rng_(p.mix.seed) {}
 
+void PointSource::draw(Rng& rng, std::size_t& size_class, double& radius, Shape& shape) const {
+  size_class = p_.mix.draw_class(rng);
+  radius = p_.mix.radii[size_class];
+  shape = make_shape(p_.mix.shape, radius, rng);
+}
+
 void PointSource::insert(World& world) {
   // At most a few tries a step: a blocked spot is retried on the next step, not hunted for.
   constexpr int kTries = 8;
@@ -16,9 +22,7 @@ void PointSource::insert(World& world) {
     const double due = p_.start + static_cast<double>(inserted_) / p_.rate;
     if (world.time < due) return;
     if (!drawn_) {
-      class_ = p_.mix.draw_class(rng_);
-      radius_ = p_.mix.radii[class_];
-      shape_ = make_shape(p_.mix.shape, radius_, rng_);
+      draw(rng_, class_, radius_, shape_);
       drawn_ = true;
     }
     bool placed = false;
@@ -40,6 +44,35 @@ void PointSource::insert(World& world) {
     drawn_ = false;
     ++inserted_;
   }
+}
+
+bool PointSource::plan(const World& world, long long last_step, std::vector<PlannedInsertion>& out) const {
+  // insert() replayed on a copy of the random stream, every first try succeeding. The clock is
+  // summed step by step exactly as the step loop sums it, so the due test sees the same bits.
+  Rng rng = rng_;
+  long long inserted = inserted_;
+  bool drawn = drawn_;
+  std::size_t size_class = class_;
+  double radius = radius_;
+  Shape shape = shape_;
+  double time = world.time;
+  for (long long step = world.step; step < last_step && inserted < p_.count; ++step, time += world.dt) {
+    while (inserted < p_.count && time >= p_.start + static_cast<double>(inserted) / p_.rate) {
+      if (!drawn) draw(rng, size_class, radius, shape);
+      PlannedInsertion planned;
+      planned.step = step;
+      planned.shape = shape;
+      planned.body.position = p_.spot + Vec2(rng.uniform(-p_.spread, p_.spread), rng.uniform(-p_.spread, p_.spread));
+      planned.body.angle = p_.mix.shape.kind == ShapeRecipe::Disc ? 0.0 : rng.uniform(0, 2 * M_PI);
+      planned.body.velocity = p_.velocity;
+      planned.body.density = p_.mix.density;
+      planned.body.size_class = static_cast<std::uint8_t>(size_class);
+      out.push_back(std::move(planned));
+      drawn = false;
+      ++inserted;
+    }
+  }
+  return true;
 }
 
 }  // namespace polydem

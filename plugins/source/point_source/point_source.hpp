@@ -25,9 +25,12 @@ class PointSource final : public Source {
   explicit PointSource(const PointSourceParameters& p);
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
+  bool plan(const World& world, long long last_step, std::vector<PlannedInsertion>& out) const override;
   double worst_delay() const { return worst_delay_; }
 
  private:
+  // Draws the next particle's size and shape into the pending slot (drawn_ set).
+  void draw(Rng& rng, std::size_t& size_class, double& radius, Shape& shape) const;
   PointSourceParameters p_;
   Rng rng_;
   long long inserted_ = 0;

@@ -1,0 +1,229 @@
+"""Suites heap_discs and heap_polygons: a heap poured from a point source in every code.
+
+heap_discs: the same polydisperse disc heap in every code (one export per seed). Per run: the
+floor contacts binned into p(x) exactly as polydem's base_pressure probe bins them (floor.py),
+smoothed over 3 bins, normalised by its maximum, against (x - centre)/R; the heap's height H,
+half-width R and angle of repose from the final particles. Per code: mean and spread over the
+seeds. A code passes a metric when its seed mean lies inside the envelope of the other peers'
+(mean +- one standard deviation over seeds); polydem is judged against all three peers.
+
+heap_polygons: polydem's heptagon heap (overlap-area law) against the peers running its export
+as discs of equal area with the hooke law of heap_discs. The differences are the finding: the
+rows report them (pass means the run worked), they are not a test of agreement.
+"""
+import math
+import re
+import statistics
+
+from .common import VALIDATION, read_csv, write_csv
+from .floor import bin_floor_contacts, heap_shape, resample, smooth
+from .runner import run_everywhere
+
+GRID = [round(-1.2 + 0.05 * k, 10) for k in range(49)]  # x / R
+BIN = 0.02  # m: two mean diameters, as the case's probe
+
+
+def scaled_variables(particles, seed):
+    """The heap case's variables for N particles: the pour lasts N / rate, the spot and the
+    floor grow with the heap's size (~ sqrt N), and the heap gets time to come to rest."""
+    size = math.sqrt(particles / 1500)
+    pour, rest = particles / 100, 2 + particles / 500
+    return {"seed": seed, "count": particles, "height": round(0.1 + 0.3 * size, 4),
+            "half": round(0.3 + 0.9 * size, 4), "steps": int(round((pour + rest) / 3e-5))}
+
+
+def measure(run_dir, model):
+    """One run's profile and shape from its common files."""
+    floor = [(r["x"], r["fn"]) for r in read_csv(run_dir / "out" / "floor.csv")]
+    wall = next(w for w in model["walls"] if w["name"] == "floor")
+    x, p = bin_floor_contacts(floor, wall["extent"][0], wall["extent"][1], BIN)
+    particles = [(r["x"], r["y"], r["radius"]) for r in read_csv(run_dir / "out" / "final.csv")]
+    shape = heap_shape(particles, BIN)
+    weight = -model["gravity"][1] * sum(pm["mass"] for pm in model["particles"]
+                                        if pm["id"] in {int(r["id"]) for r in read_csv(run_dir / "out" / "final.csv")})
+    ps = smooth(p, 1)
+    peak = max(ps)
+    u = [(xk - shape["centre"]) / shape["half_width"] for xk in x]
+    return {"x": x, "p": p, "profile": resample(u, [v / peak for v in ps], GRID), "shape": shape,
+            "floor_force": sum(fn for _, fn in floor), "weight": weight, "remaining": len(particles)}
+
+
+def envelope(values):
+    """[min(mean - std), max(mean + std)] over codes, from {code: [per-seed values]}."""
+    lows, highs = [], []
+    for v in values.values():
+        v = [a for a in v if a is not None and not math.isnan(a)]
+        if not v:
+            continue
+        m = statistics.mean(v)
+        s = statistics.stdev(v) if len(v) > 1 else 0.0
+        lows.append(m - s)
+        highs.append(m + s)
+    return (min(lows), max(highs)) if lows else (float("nan"), float("nan"))
+
+
+def compare(per_code, codes, case):
+    """Result rows: each code's seed means against the other peers' envelope."""
+    results = []
+    peers = [c for c in codes if c != "polydem"]
+    for code in codes:
+        others = [c for c in peers if c != code]
+        if not others or code not in per_code:
+            continue
+        for metric in ("height", "half_width", "angle_deg"):
+            mine = [m["shape"][metric] for m in per_code[code]]
+            lo, hi = envelope({c: [m["shape"][metric] for m in per_code[c]] for c in others if c in per_code})
+            value = statistics.mean(mine)
+            results.append({"case": case, "code": code, "metric": metric + "_mean", "value": value,
+                            "reference": (lo + hi) / 2, "tolerance": (hi - lo) / 2,
+                            "spread": statistics.stdev(mine) if len(mine) > 1 else 0.0,
+                            "pass": bool(lo <= value <= hi), "against": others})
+        # The profile: the share of grid points inside |x/R| <= 0.9 where this code's mean lies
+        # inside the others' envelope; at least 90% to pass.
+        inside = total = 0
+        for k, u in enumerate(GRID):
+            if abs(u) > 0.9:
+                continue
+            mine = [m["profile"][k] for m in per_code[code] if m["profile"][k] is not None]
+            lo, hi = envelope({c: [m["profile"][k] for m in per_code[c]] for c in others if c in per_code})
+            if not mine or math.isnan(lo):
+                continue
+            total += 1
+            inside += lo <= statistics.mean(mine) <= hi
+        share = inside / total if total else 0.0
+        results.append({"case": case, "code": code, "metric": "profile_share_inside", "value": share,
+                        "reference": 1.0, "tolerance": 0.1, "pass": bool(share >= 0.9), "against": others})
+    return results
+
+
+def checks(per_code, polydem_dirs, models, case):
+    """Per-run sanity rows: the floor carries the weight of what stayed (the heap is at rest),
+    and the shared binning reproduces polydem's own probe."""
+    results = []
+    for code, runs in per_code.items():
+        worst = max(abs(m["floor_force"] / m["weight"] - 1) for m in runs)
+        results.append({"case": case, "code": code, "metric": "floor_force_over_weight_worst", "value": worst,
+                        "reference": 0.0, "tolerance": 0.02, "pass": bool(worst <= 0.02)})
+    worst = 0.0
+    for run_dir, model in zip(polydem_dirs, models):
+        probe = read_csv(run_dir / "raw" / "base_pressure.csv")
+        floor = [(r["x"], r["fn"]) for r in read_csv(run_dir / "out" / "floor.csv")]
+        wall = next(w for w in model["walls"] if w["name"] == "floor")
+        _, p = bin_floor_contacts(floor, wall["extent"][0], wall["extent"][1], BIN)
+        scale = max(r["p"] for r in probe)
+        worst = max([worst] + [abs(a - r["p"]) / scale for a, r in zip(p, probe)] + [float(len(p) != len(probe))])
+    results.append({"case": case, "code": "polydem", "metric": "shared_binning_vs_probe", "value": worst,
+                    "reference": 0.0, "tolerance": 1e-12, "pass": bool(worst <= 1e-12)})
+    return results
+
+
+def plot(out, per_code, title, name):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for code, runs in per_code.items():
+        mean, lo, hi, grid = [], [], [], []
+        for k, u in enumerate(GRID):
+            v = [m["profile"][k] for m in runs if m["profile"][k] is not None]
+            if not v:
+                continue
+            m_ = statistics.mean(v)
+            s = statistics.stdev(v) if len(v) > 1 else 0.0
+            grid.append(u)
+            mean.append(m_)
+            lo.append(m_ - s)
+            hi.append(m_ + s)
+        line, = ax.plot(grid, mean, label=f"{code} ({len(runs)} seeds)", lw=2 if code == "polydem" else 1.2)
+        ax.fill_between(grid, lo, hi, color=line.get_color(), alpha=0.15)
+    ax.set_xlabel("x / R (R: the heap's half-width)")
+    ax.set_ylabel("p / max p (3-bin smoothed)")
+    ax.set_title(title)
+    ax.set_xlim(-1.2, 1.2)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / name, dpi=120)
+    plt.close(fig)
+    return name
+
+
+def write_profiles(out, per_code, name):
+    rows = []
+    for code, runs in per_code.items():
+        for seed, m in enumerate(runs, 1):
+            for u, v in zip(GRID, m["profile"]):
+                rows.append((code, seed, u, "" if v is None else v))
+    write_csv(out / name, ["code", "seed", "x_over_R", "p_over_max"], rows)
+
+
+def findings(per_code, case):
+    lines = [f"### {case}: heap shape, mean +- standard deviation over seeds", "",
+             "| code | seeds | height H (m) | half-width R (m) | angle of repose (deg) | particles left | floor force / weight |",
+             "|---|---|---|---|---|---|---|"]
+    for code, runs in per_code.items():
+        def ms(key, f=lambda m, key=None: m["shape"][key]):
+            v = [f(m, key) for m in runs]
+            return f"{statistics.mean(v):.4g} +- {statistics.stdev(v) if len(v) > 1 else 0:.2g}"
+        lines.append(f"| {code} | {len(runs)} | {ms('height')} | {ms('half_width')} | {ms('angle_deg')} | "
+                     f"{ms('remaining', lambda m, k: m[k])} | {ms('ratio', lambda m, k: m['floor_force'] / m['weight'])} |")
+    return "\n".join(lines)
+
+
+def hooke_twin(case_text, gamma):
+    """The polygon case with the disc suite's hooke law, for export (the peers' discs)."""
+    return re.sub(r"^force .*$", f"force       hooke kn 5e5 kt 142857.14285714286 damping {gamma} "
+                  "tangential_damping no friction 0.5", case_text, flags=re.M)
+
+
+def run_heap(directory, codes, processes, jobs, seeds, particles, polygons):
+    case = VALIDATION / "cases" / ("heap_polygons.case" if polygons else "heap_discs.case")
+    name = "heap_polygons" if polygons else "heap_discs"
+    per_code, runs, results, polydem_dirs, models = {}, [], [], [], []
+    for seed in range(1, seeds + 1):
+        variables = scaled_variables(particles, seed)
+        if polygons:
+            variables["steps"] = int(round(variables["steps"] * 3e-5 / 2e-5))
+        run_dir = directory / f"seed{seed}"
+        export_case = case
+        if polygons:
+            run_dir.mkdir(parents=True, exist_ok=True)
+            export_case = run_dir / "heap_polygons_as_discs.case"
+            export_case.write_text(hooke_twin(case.read_text(), 1500))
+        model, outcome = run_everywhere(case, variables, run_dir, codes, processes, 0, jobs, label=f"{name} seed {seed}",
+                                        export_case=export_case)
+        for code in codes:
+            runs.append({"case": f"{name}_seed{seed}", "code": code, **outcome[code]})
+            if "error" in outcome[code]:
+                results.append({"case": f"{name}_seed{seed}", "code": code, "metric": "run", "value": None,
+                                "reference": None, "tolerance": None, "pass": False, "error": outcome[code]["error"]})
+                continue
+            per_code.setdefault(code, []).append(measure(run_dir / code, model))
+        if "polydem" in per_code and "error" not in outcome.get("polydem", {"error": 1}):
+            polydem_dirs.append(run_dir / "polydem")
+            models.append(model)
+    if polydem_dirs and not polygons:
+        results += checks(per_code, polydem_dirs, models, name)
+    if polygons:
+        for code, ms in per_code.items():
+            for metric in ("height", "half_width", "angle_deg"):
+                v = [m["shape"][metric] for m in ms]
+                results.append({"case": name, "code": code, "metric": metric + "_mean", "value": statistics.mean(v),
+                                "reference": None, "tolerance": None, "spread": statistics.stdev(v) if len(v) > 1 else 0,
+                                "pass": True, "reported": True})
+    else:
+        results += compare(per_code, codes, name)
+    out = directory.parent
+    write_profiles(out, per_code, "profiles.csv")
+    extra = {"findings": [findings(per_code, name)],
+             "plots": [plot(out, per_code, f"{name}: normalised base pressure, mean and spread over seeds",
+                            "profiles.png")]}
+    return results, runs, extra
+
+
+def run_discs(directory, codes, processes, jobs, seeds, particles):
+    return run_heap(directory, codes, processes, jobs, seeds, particles, polygons=False)
+
+
+def run_polygons(directory, codes, processes, jobs, seeds, particles):
+    return run_heap(directory, codes, processes, jobs, seeds, particles, polygons=True)
