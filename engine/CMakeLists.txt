@@ -16,6 +16,7 @@ add_library(polydem_engine SHARED
   geom/shape_generator.cpp
   geom/polygon_overlap.cpp
   sim/simulation.cpp
+  sim/stage_table.cpp
   io/atomic_file.cpp
   io/run_report.cpp
   io/csv_series.cpp

@@ -27,6 +27,7 @@ add_library(polydem_plugins STATIC
   source/point_source/point_source.cpp        source/point_source/register.cpp
   source/rain/rain.cpp                        source/rain/register.cpp
   source/particle/particle.cpp                source/particle/register.cpp
+  source/file/file_source.cpp                 source/file/register.cpp
   boundary/drain/drain.cpp                    boundary/drain/register.cpp
   boundary/box/box.cpp                        boundary/box/register.cpp
   probe/wall_force/wall_force.cpp             probe/wall_force/register.cpp

@@ -18,6 +18,7 @@ void register_fill_region(Registry&);
 void register_point_source(Registry&);
 void register_rain(Registry&);
 void register_particle(Registry&);
+void register_file_source(Registry&);
 void register_box(Registry&);
 void register_drain(Registry&);
 void register_wall_force(Registry&);
@@ -43,6 +44,7 @@ void register_builtin_plugins(Registry& registry) {
   register_point_source(registry);     // source
   register_rain(registry);             // source
   register_particle(registry);         // source
+  register_file_source(registry);      // source
   register_box(registry);              // boundary
   register_drain(registry);            // boundary
   register_wall_force(registry);       // probe

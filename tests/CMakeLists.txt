@@ -27,6 +27,7 @@ add_executable(polydem_tests
   plugins/source/point_source/test_point_source.cpp
   plugins/source/rain/test_rain.cpp
   plugins/source/particle/test_particle.cpp
+  plugins/source/file/test_file_source.cpp
   export/test_model_export.cpp
   plugins/boundary/drain/test_drain.cpp
   plugins/output/vtk/test_vtk_output.cpp
@@ -50,3 +51,15 @@ add_test(NAME HeapSmall.PourSettleFiguresAndParaView
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_heap_small_figures.py
                  $<TARGET_FILE:polydem> ${CMAKE_SOURCE_DIR})
 set_tests_properties(HeapSmall.PourSettleFiguresAndParaView PROPERTIES TIMEOUT 1200 LABELS heap)
+
+# The validation's quick suites in all four codes (the peers are Debian packages: yade, liggghts,
+# lammps). About a minute and a half together; label `validation`. The full suites are
+# `validation/run heap_discs` and `heap_polygons` (validation/README.md).
+add_test(NAME Validation.Elementary
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/run elementary
+                 --out ${CMAKE_BINARY_DIR}/validation/elementary)
+add_test(NAME Validation.HeapDiscsTiny
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/run heap_discs --seeds 2 --particles 300
+                 --out ${CMAKE_BINARY_DIR}/validation/heap_discs_tiny)
+set_tests_properties(Validation.Elementary Validation.HeapDiscsTiny PROPERTIES
+  ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)

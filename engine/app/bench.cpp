@@ -20,6 +20,8 @@
 #include "builtin_plugins.hpp"
 #include "case/case_reader.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_text.hpp"
+#include "io/run_report.hpp"
 #include "sched/thread_pool.hpp"
 #include "sim/simulation.hpp"
 
@@ -29,7 +31,7 @@ namespace {
 [[noreturn]] void bench_usage(const std::string& message) {
   std::cerr << "polydem bench: " << message
             << "\nusage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
-               " [--warmup W] [--repeat R]\n";
+               " [--warmup W] [--repeat R] [--save DIR]\n";
   std::exit(2);
 }
 
@@ -50,14 +52,9 @@ std::string cpu_model() {
   return "unknown";
 }
 
-std::string json_text(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
-}
-
-// The case text of the packing: square-ish, a floor and two walls, hexagonal rows.
-std::string packing_case(const std::string& shape, long particles, int corners) {
+// The case text of the packing: square-ish, a floor and two walls, hexagonal rows. With
+// `saved`, the packing comes from that file instead (the case --save writes).
+std::string packing_case(const std::string& shape, long particles, int corners, const std::string& saved = "") {
   const double r = 0.005;
   const long per_row = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(particles)))));
   const long rows = (particles + per_row - 1) / per_row;
@@ -66,14 +63,38 @@ std::string packing_case(const std::string& shape, long particles, int corners) 
   const bool disc = shape == "disc";
   std::ostringstream c;
   c << "timestep " << (disc ? "5e-5" : "2e-5") << "\ngravity 0 -9.81\n"
-    << "boundary box xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height + 0.1) << "\n"
-    << "source fill_region xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height) << " count " << particles
-    << " pattern hexagonal radii " << (disc ? "0.0045,0.005" : "0.005") << " seed 1";
-  if (!disc) c << " shape roundish corners " << corners;
+    << "boundary box xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height + 0.1) << "\n";
+  if (!saved.empty()) {
+    c << "source file path " << saved;
+  } else {
+    c << "source fill_region xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height) << " count " << particles
+      << " pattern hexagonal radii " << (disc ? "0.0045,0.005" : "0.005") << " seed 1";
+    if (!disc) c << " shape roundish corners " << corners;
+  }
   c << "\nbroadphase sweep_and_prune\nnarrowphase closest_feature\n";
-  if (disc) c << "force hooke kn 1e6 restitution 0.5 friction 0.5\nintegrator velocity_verlet\n";
+  // Discs: damping as gamma_n times the reduced mass (damping ratio about 0.24, restitution 0.5,
+  // for two mean discs), the form every peer code has, so that a saved packing exports.
+  if (disc) c << "force hooke kn 1e6 damping 1600 tangential_damping no friction 0.5\nintegrator velocity_verlet\n";
   else c << "force overlap_area modulus 1e7 damping 0.3 friction 0.5\nintegrator gear order 3\n";
   return c.str();
+}
+
+// The packing after its warm-up, as `source file` reads it, and a case that times it: what
+// bench/vs_peers exports to the other codes, so that every code starts from the same state.
+void save_packing(const World& w, const std::string& dir, const std::string& case_text) {
+  make_directories(dir);
+  const ParticleStore& b = w.bodies;
+  write_file_atomically(dir + "/packing.csv", [&](std::ostream& out) {
+    out << "x,y,vx,vy,omega,radius,density\n";
+    for (std::size_t i : mobile_in_id_order(b))
+      out << exact(b.position[i].x()) << ',' << exact(b.position[i].y()) << ',' << exact(b.velocity[i].x()) << ','
+          << exact(b.velocity[i].y()) << ',' << exact(b.omega[i]) << ',' << exact(b.radius[i]) << ','
+          << exact(b.mass[i] / w.shapes[b.shape[i]].area) << '\n';
+  });
+  write_file_atomically(dir + "/packing.case", [&](std::ostream& out) {
+    out << "# polydem bench --save: the settled packing, timed from here (bench/vs_peers runs it everywhere)\n"
+        << case_text;
+  });
 }
 
 }  // namespace
@@ -81,6 +102,7 @@ std::string packing_case(const std::string& shape, long particles, int corners) 
 int bench_command(int argc, char** argv) {
   std::string shape = "heptagon";
   long particles = 4500, steps = 1000, warmup = 10000, repeat = 3;
+  std::string save;  // where to write the warmed-up packing and the case that times it
   unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -94,6 +116,7 @@ int bench_command(int argc, char** argv) {
     else if (a == "--steps") steps = parse_count(a, value(), 1, 100000000);
     else if (a == "--warmup") warmup = parse_count(a, value(), 0, 100000000);
     else if (a == "--repeat") repeat = parse_count(a, value(), 1, 1000);
+    else if (a == "--save") save = value();
     else bench_usage("unknown option '" + a + "'");
   }
   int corners = 7;
@@ -110,6 +133,11 @@ int bench_command(int argc, char** argv) {
   CaseScript script = read_case_text(packing_case(shape, particles, corners), "bench", {}, registry);
   sim.execute(script, nullptr);
   sim.run(warmup, warmup, nullptr);
+  if (!save.empty()) {
+    if (shape != "disc") bench_usage("--save writes discs only (a saved file holds no polygon corners)");
+    save_packing(sim.world(), save, packing_case(shape, particles, corners, save + "/packing.csv") +
+                                        "run " + std::to_string(steps) + "\n");
+  }
 
   struct Timing {
     double wall;
@@ -122,7 +150,12 @@ int bench_command(int argc, char** argv) {
     sim.run(steps, steps, nullptr);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     StageTimers spent;
-    for (std::size_t k = 0; k < kStageParts; ++k) spent.add(k, sim.timers().seconds(k) - before.seconds(k));
+    for (std::size_t k = 0; k < kStageParts; ++k) {
+      const ParallelAccount& now = sim.timers().parallel(k);
+      const ParallelAccount& then = before.parallel(k);
+      spent.add(k, sim.timers().seconds(k) - before.seconds(k),
+                {now.wall - then.wall, now.work - then.work, now.critical - then.critical, now.calls - then.calls});
+    }
     timings.push_back({wall, spent});
   }
   std::vector<double> walls;
@@ -135,7 +168,7 @@ int bench_command(int argc, char** argv) {
   const double n = static_cast<double>(sim.world().bodies.mobile_count());
 
   std::ostringstream out;
-  out << "{\n  \"shape\": " << json_text(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
+  out << "{\n  \"shape\": " << json_string(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
       << ",\n  \"threads\": " << threads << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
       << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)
@@ -146,8 +179,8 @@ int bench_command(int argc, char** argv) {
   out << "],\n  \"median_wall_seconds\": " << exact(median) << ",\n  \"best_wall_seconds\": " << exact(best->wall)
       << ",\n  \"stage_seconds\": {";
   for (std::size_t k = 0; k < kStageParts; ++k)
-    out << (k ? ", " : "") << json_text(kStagePartNames[k]) << ": " << exact(best->stages.seconds(k));
-  out << "},\n  \"cores\": " << boost::thread::hardware_concurrency() << ",\n  \"cpu\": " << json_text(cpu_model())
+    out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": " << exact(best->stages.seconds(k));
+  out << "},\n  \"cores\": " << boost::thread::hardware_concurrency() << ",\n  \"cpu\": " << json_string(cpu_model())
       << "\n}\n";
   std::cout << out.str();
   return 0;

@@ -16,6 +16,7 @@
 #include "plugin_listing.hpp"
 #include "progress.hpp"
 #include "sched/thread_pool.hpp"
+#include "sim/stage_table.hpp"
 
 namespace polydem {
 namespace {
@@ -27,7 +28,7 @@ usage:
   polydem plugins [KIND]
   polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
   polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
-                [--warmup W] [--repeat R]
+                [--warmup W] [--repeat R] [--save DIR]
   polydem --help | --version
 
 run        executes the case file CASE (LAMMPS style: one command per line, '#' comments,
@@ -43,8 +44,10 @@ export     writes the case as a model every DEM code can run (DIR/model.json) an
            peer's name, that code's deck: the same particles, walls, contact law, time step
            (see 'polydem export --help' and validation/README.md)
 bench      times the full pipeline on a dense packing (default 4500 heptagons, 1000 steps after
-           10000 of warm-up in which the packing settles, 3 repetitions) and prints JSON: particle_steps_per_second (median),
-           the best, every repetition, the stage breakdown, the machine's cores
+           10000 of warm-up in which the packing settles, 3 repetitions) and prints JSON:
+           particle_steps_per_second (median), the best, every repetition, the stage breakdown,
+           the machine's cores; --save DIR (discs) also writes the settled packing and a case
+           that times it (DIR/packing.csv, DIR/packing.case), which bench/vs_peers exports
 
 Every run writes into its output directory:
   final.csv      id,x,y,angle,vx,vy,omega per particle in id order, round-trip exact
@@ -109,18 +112,6 @@ RunOptions parse_run(int argc, char** argv) {
   return o;
 }
 
-void print_stage_table(const Simulation& sim, double wall) {
-  const StageTimers& t = sim.timers();
-  std::cerr << "stage          seconds    share\n";
-  for (std::size_t k = 0; k < kStageParts; ++k)
-    std::cerr << "  " << std::left << std::setw(12) << kStagePartNames[k] << std::right << std::setw(9)
-              << std::fixed << std::setprecision(3) << t.seconds(k) << std::setw(8) << std::setprecision(1)
-              << (t.total() > 0 ? 100 * t.seconds(k) / t.total() : 0.0) << "%\n";
-  std::cerr << "  " << std::left << std::setw(12) << "wall" << std::right << std::setw(9) << std::setprecision(3)
-            << wall << "\n"
-            << std::defaultfloat;
-}
-
 int run_command(int argc, char** argv) {
   const RunOptions o = parse_run(argc, argv);
   Registry registry;
@@ -171,7 +162,7 @@ int run_command(int argc, char** argv) {
     std::cerr << "polydem: error: " << e.what() << "\n";
     return 1;
   }
-  if (!o.quiet) print_stage_table(sim, wall);
+  if (!o.quiet) print_stage_table(std::cerr, sim.timers(), o.threads, wall);
   if (sim.interrupted()) {
     std::cerr << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
               << sim.world().time << " s); all outputs in " << o.out_dir

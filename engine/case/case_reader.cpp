@@ -4,6 +4,9 @@
 #include <sstream>
 #include <sys/stat.h>
 
+#include "../core/memory_estimate.hpp"
+#include "../core/stages.hpp"
+
 namespace polydem {
 namespace {
 
@@ -227,6 +230,9 @@ class Reader {
     try {
       ParamSet params = ParamSet::parse(info->params, rest);
       c.stage = info->create(params);
+      if (const auto* source = dynamic_cast<const Source*>(c.stage.get())) check_memory(*source, words);
+    } catch (const CaseError&) {
+      throw;
     } catch (const ParamError& e) {
       fail(word_for(e), std::string(describe(kind)) + " '" + info->name + "': " + e.what());
     } catch (const std::exception& e) {
@@ -235,7 +241,24 @@ class Reader {
     script_.commands.push_back(std::move(c));
   }
 
+  // Refuses, at the source's line, particle counts that cannot fit in this machine's memory.
+  void check_memory(const Source& source, const std::vector<Word>& words) {
+    expected_particles_ += static_cast<double>(source.expected_particles());
+    const double need = expected_particles_ * kBytesPerParticleEstimate, have = physical_memory_bytes();
+    if (have <= 0 || need <= have) return;
+    const Word* at = &words[1];
+    for (std::size_t k = 2; k + 1 < words.size(); k += 2)
+      if (words[k].text == "count") at = &words[k + 1];
+    std::ostringstream m;
+    m.precision(3);
+    m << "the case's sources make " << expected_particles_ << " particles, which need about " << need / (1 << 30)
+      << " GiB (about " << kBytesPerParticleEstimate / 1024 << " KiB each); this machine has " << have / (1 << 30)
+      << " GiB: lower 'count'";
+    fail(at, m.str());
+  }
+
   std::string name_;
+  double expected_particles_ = 0;
   const Variables& cli_;
   Registry& registry_;
   std::string base_dir_;

@@ -70,6 +70,9 @@ class Source : public Stage {
   virtual void insert(World& world) = 0;
   // Whether the source has nothing more to insert (a heap is not settled while it pours).
   virtual bool done() const { return true; }
+  // How many particles it will insert in all (0 if it cannot say), for the memory check
+  // made when the case is read.
+  virtual long long expected_particles() const { return 0; }
   // For `polydem export`: appends what insert() would add in the steps from world.step up to
   // `last_step` (exclusive) if no spot were ever busy, without changing the source. Returns
   // false if the source cannot say in advance; a source that is done() has nothing to plan.

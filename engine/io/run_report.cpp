@@ -8,6 +8,7 @@
 
 #include "atomic_file.hpp"
 #include "json_text.hpp"
+#include "../sim/stage_table.hpp"
 
 namespace polydem {
 std::vector<std::size_t> mobile_in_id_order(const ParticleStore& b) {
@@ -88,6 +89,17 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
     for (std::size_t k = 0; k < kStageParts; ++k)
       out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": " << json_number(sim.timers().seconds(k));
     out << "},\n";
+    // Per stage: seconds outside parallel loops, inside them, the loops' work summed over
+    // workers and the busiest worker's share (see sim/stage_table.hpp), and the prediction.
+    out << "  \"stage_parallel\": {";
+    for (std::size_t k = 0; k < kStageParts; ++k) {
+      const ParallelAccount& p = sim.timers().parallel(k);
+      out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": {\"serial\": " << json_number(sim.timers().serial(k))
+          << ", \"in_loops\": " << json_number(p.wall) << ", \"work\": " << json_number(p.work)
+          << ", \"critical\": " << json_number(p.critical) << ", \"loops\": " << p.calls << "}";
+    }
+    const AmdahlEstimate amdahl = amdahl_estimate(sim.timers());
+    out << "},\n  \"amdahl_speedup_2_threads\": " << json_number(amdahl.amdahl_speedup(2)) << ",\n";
     out << "  \"pipeline\": [";
     bool first = true;
     for (const auto& [kind, name] : sim.pipeline()) {

@@ -11,11 +11,23 @@
 // writes only its own items, or a per-block partial sum combined in block order, gives the same
 // bits for any thread count. Which worker runs a block is not fixed: use the worker index for
 // scratch space only, never for results.
+#include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <algorithm>
 #include <functional>
 
 namespace polydem {
+
+// What the parallel_for calls cost, summed since the task system was made: the wall time spent
+// inside them, the busy time of all workers together (the work, which one thread would need
+// alone), and per call the busy time of the busiest worker (what the call would take with
+// perfect wake-ups: wall - critical is the synchronisation cost, critical / (work / workers)
+// the load imbalance). Read by the stage timers for the end-of-run table.
+struct ParallelAccount {
+  double wall = 0, work = 0, critical = 0;
+  std::uint64_t calls = 0;
+};
 
 class TaskSystem {
  public:
@@ -28,6 +40,20 @@ class TaskSystem {
   static std::size_t block_count(std::size_t n, std::size_t grain) {
     return grain == 0 ? 0 : (n + grain - 1) / grain;
   }
+
+  const ParallelAccount& account() const { return account_; }
+
+ protected:
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  // A call that ran on the calling thread alone: its wall time is its work and its critical path.
+  void charge_serial_call(double seconds) {
+    account_.wall += seconds;
+    account_.work += seconds;
+    account_.critical += seconds;
+    ++account_.calls;
+  }
+  ParallelAccount account_;
 };
 
 class SerialTaskSystem final : public TaskSystem {
@@ -35,7 +61,9 @@ class SerialTaskSystem final : public TaskSystem {
   unsigned workers() const override { return 1; }
   void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) override {
     if (grain == 0) grain = 1;
+    const auto start = Clock::now();
     for (std::size_t begin = 0; begin < n; begin += grain) fn(begin, std::min(n, begin + grain), 0);
+    charge_serial_call(seconds_since(start));
   }
 };
 

@@ -4,7 +4,7 @@
 
 namespace polydem {
 
-ThreadPoolTaskSystem::ThreadPoolTaskSystem(unsigned threads) {
+ThreadPoolTaskSystem::ThreadPoolTaskSystem(unsigned threads) : busy_(std::max(1u, threads), 0.0) {
   for (unsigned w = 1; w < std::max(1u, threads); ++w)
     helpers_.emplace_back([this, w] { helper_loop(w); });
 }
@@ -42,7 +42,9 @@ void ThreadPoolTaskSystem::helper_loop(unsigned worker) {
       if (stopping_) return;
       seen = generation_;
     }
+    const auto start = Clock::now();
     run_blocks(worker);
+    busy_[worker] = seconds_since(start);
     {
       boost::lock_guard<boost::mutex> lock(mutex_);
       if (--busy_helpers_ == 0) done_.notify_one();
@@ -54,8 +56,10 @@ void ThreadPoolTaskSystem::parallel_for(std::size_t n, std::size_t grain, const 
   if (grain == 0) grain = 1;
   const std::size_t blocks = block_count(n, grain);
   if (blocks == 0) return;
+  const auto start = Clock::now();
   if (blocks == 1 || helpers_.empty()) {  // not worth waking anyone
     SerialTaskSystem().parallel_for(n, grain, fn);
+    charge_serial_call(seconds_since(start));
     return;
   }
   {
@@ -70,7 +74,9 @@ void ThreadPoolTaskSystem::parallel_for(std::size_t n, std::size_t grain, const 
     ++generation_;
   }
   wake_.notify_all();
+  const auto own_start = Clock::now();
   run_blocks(0);
+  busy_[0] = seconds_since(own_start);
   std::exception_ptr error;
   {
     boost::unique_lock<boost::mutex> lock(mutex_);
@@ -78,6 +84,11 @@ void ThreadPoolTaskSystem::parallel_for(std::size_t n, std::size_t grain, const 
     error = error_;
     fn_ = nullptr;
   }
+  // The helpers wrote their busy time before counting themselves done, under the mutex.
+  account_.wall += seconds_since(start);
+  for (double b : busy_) account_.work += b;
+  account_.critical += *std::max_element(busy_.begin(), busy_.end());
+  ++account_.calls;
   if (error) std::rethrow_exception(error);
 }
 

@@ -39,6 +39,7 @@ class ThreadPoolTaskSystem final : public TaskSystem {
   unsigned busy_helpers_ = 0;
   bool stopping_ = false;
   std::exception_ptr error_;
+  std::vector<double> busy_;  // per worker, seconds in the current call; each writes its own slot
 };
 
 }  // namespace polydem

@@ -30,6 +30,7 @@ std::string fmt(double v) {
 }  // namespace
 
 Simulation::Simulation(const Registry& registry, TaskSystem& tasks) : registry_(registry), tasks_(tasks) {
+  timers_.attach(&tasks_);
   warn = [](const std::string& message) { std::cerr << "polydem: warning: " << message << "\n"; };
   inform = [](const std::string& message) { std::cerr << "polydem: " << message << "\n"; };
 }

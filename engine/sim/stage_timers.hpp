@@ -1,7 +1,12 @@
 #pragma once
-// Wall-clock seconds spent in each part of the step, like LAMMPS's end-of-run breakdown.
+// Wall-clock seconds spent in each part of the step, like LAMMPS's end-of-run breakdown, and
+// for each part what its parallel_for calls cost (ParallelAccount): the serial time is the
+// part's time outside them. From these the run's table predicts the speedup (Amdahl).
+#include <algorithm>
 #include <array>
 #include <chrono>
+
+#include "../sched/task_system.hpp"
 
 namespace polydem {
 
@@ -14,14 +19,40 @@ class StageTimers {
  public:
   using Clock = std::chrono::steady_clock;
   // Charges the time since the last lap (or start) to `part`.
-  void start() { last_ = Clock::now(); }
+  // The task system whose parallel_for calls are charged to the parts; may be null.
+  void attach(const TaskSystem* tasks) {
+    tasks_ = tasks;
+    if (tasks_) last_account_ = tasks_->account();
+  }
+  void start() {
+    last_ = Clock::now();
+    if (tasks_) last_account_ = tasks_->account();
+  }
   void lap(StagePart part) {
     const auto now = Clock::now();
-    seconds_[static_cast<std::size_t>(part)] += std::chrono::duration<double>(now - last_).count();
+    const std::size_t k = static_cast<std::size_t>(part);
+    seconds_[k] += std::chrono::duration<double>(now - last_).count();
     last_ = now;
+    if (tasks_) {
+      const ParallelAccount& a = tasks_->account();
+      parallel_[k].wall += a.wall - last_account_.wall;
+      parallel_[k].work += a.work - last_account_.work;
+      parallel_[k].critical += a.critical - last_account_.critical;
+      parallel_[k].calls += a.calls - last_account_.calls;
+      last_account_ = a;
+    }
   }
+  const ParallelAccount& parallel(std::size_t part) const { return parallel_[part]; }
+  // Seconds of the part outside parallel_for calls.
+  double serial(std::size_t part) const { return std::max(0.0, seconds_[part] - parallel_[part].wall); }
   double seconds(std::size_t part) const { return seconds_[part]; }
-  void add(std::size_t part, double seconds) { seconds_[part] += seconds; }
+  void add(std::size_t part, double seconds, const ParallelAccount& parallel = {}) {
+    seconds_[part] += seconds;
+    parallel_[part].wall += parallel.wall;
+    parallel_[part].work += parallel.work;
+    parallel_[part].critical += parallel.critical;
+    parallel_[part].calls += parallel.calls;
+  }
   double total() const {
     double t = 0;
     for (double s : seconds_) t += s;
@@ -30,7 +61,10 @@ class StageTimers {
 
  private:
   std::array<double, kStageParts> seconds_{};
+  std::array<ParallelAccount, kStageParts> parallel_{};
   Clock::time_point last_ = Clock::now();
+  const TaskSystem* tasks_ = nullptr;
+  ParallelAccount last_account_;
 };
 
 }  // namespace polydem

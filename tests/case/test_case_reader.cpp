@@ -330,3 +330,26 @@ TEST_F(CaseReader, ReadCaseFileNamesTheFileAndResolvesPluginsBesideIt) {
 
 }  // namespace
 }  // namespace polydem
+
+namespace polydem {
+namespace {
+
+// A count that cannot fit in memory is refused when the case is read, pointing at the count,
+// before any particle is made (the estimate is an upper bound, so real cases pass).
+TEST(CaseReaderLimits, RefusesACountThatCannotFitInMemory) {
+  Registry registry;
+  register_builtin_plugins(registry);
+  const std::string line = "source fill_region xlo 0 xhi 1000 ylo 0 yhi 1000 count 100000000 radii 0.01";
+  try {
+    read_case_text(line + "\n", "big.case", {}, registry);
+    ADD_FAILURE() << "accepted 1e8 particles";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().column, static_cast<int>(line.find("100000000")) + 1) << e.what();
+  }
+  EXPECT_NO_THROW(read_case_text("source fill_region xlo 0 xhi 1 ylo 0 yhi 1 count 100000 radii 0.001\n", "ok.case",
+                                 {}, registry));
+}
+
+}  // namespace
+}  // namespace polydem

@@ -21,15 +21,20 @@ def export_model(case, variables, directory, sample_every=0):
     return json.loads((directory / "model" / "model.json").read_text())
 
 
+# Codes run through another code's translator with options: LAMMPS with real polygons.
+VARIANTS = {"lammps_body": ("lammps", {"polygons": "body"})}
+
+
 def run_code(code, case, variables, model, directory, processes):
     """One code's run; returns its wall seconds (start-up and output included, as a user sees)."""
     where = pathlib.Path(directory) / code
     shutil.rmtree(where, ignore_errors=True)  # nothing of an earlier run may be read as this one's
     if code == "polydem":
         return run_polydem(case, variables, where, threads=processes)
-    translator = load(code)
+    base, options = VARIANTS.get(code, (code, {}))
+    translator = load(base)
     where.mkdir(parents=True, exist_ok=True)
-    argv = translator.write_deck(model, where, processes)
+    argv = translator.write_deck(model, where, processes, **options)
     wall = run_logged(argv, where)
     translator.read_results(where)
     return wall

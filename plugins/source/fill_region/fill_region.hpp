@@ -24,6 +24,7 @@ class FillRegion final : public Source {
  public:
   explicit FillRegion(const FillRegionParameters& p) : p_(p) {}
   void insert(World& world) override;
+  long long expected_particles() const override { return p_.count; }
 
  private:
   FillRegionParameters p_;

@@ -23,6 +23,7 @@ class SingleParticle final : public Source {
  public:
   explicit SingleParticle(const ParticleParameters& p) : p_(p) {}
   void insert(World& world) override;
+  long long expected_particles() const override { return 1; }
 
  private:
   ParticleParameters p_;

@@ -25,6 +25,7 @@ class PointSource final : public Source {
   explicit PointSource(const PointSourceParameters& p);
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
+  long long expected_particles() const override { return p_.count; }
   bool plan(const World& world, long long last_step, std::vector<PlannedInsertion>& out) const override;
   double worst_delay() const { return worst_delay_; }
 

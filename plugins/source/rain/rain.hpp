@@ -23,6 +23,7 @@ class Rain final : public Source {
   explicit Rain(const RainParameters& p) : p_(p), rng_(p.mix.seed) {}
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
+  long long expected_particles() const override { return p_.count; }
 
  private:
   RainParameters p_;

@@ -1,0 +1,28 @@
+#pragma once
+// source file: places discs listed in a CSV file once, when its line is executed: a packing saved
+// by `polydem bench --save`, a run's particles.csv or final state, or one made elsewhere. The
+// header names the columns; x, y and radius are required, vx, vy, omega, angle and density are
+// optional (density: else the `density` key). A column `corners` above zero marks a polygon,
+// whose corners the file does not hold: refused, rather than run as a disc.
+#include <string>
+
+#include "core/stages.hpp"
+
+namespace polydem {
+
+struct FileSourceParameters {
+  std::string path;
+  double density = 2500;
+};
+
+class FileSource final : public Source {
+ public:
+  explicit FileSource(const FileSourceParameters& p) : p_(p) {}
+  void insert(World& world) override;
+
+ private:
+  FileSourceParameters p_;
+  bool done_ = false;
+};
+
+}  // namespace polydem
