@@ -7,6 +7,8 @@ add_library(polydem_engine SHARED
   core/contact_table.cpp
   core/shape_library.cpp
   core/posed_corners.cpp
+  core/state_stream.cpp
+  core/world_state.cpp
   sched/thread_pool.cpp
   case/case_error.cpp
   case/case_reader.cpp

@@ -47,6 +47,24 @@ class ParticleStore {
   // Changes only when bodies are removed (indices shift); additions only append.
   std::uint64_t removal_version() const { return removal_version_; }
 
+  // The counters that are not per body, for checkpoints: a restored store must hand out the
+  // same next ids and report the same versions as the one that was saved.
+  struct Counters {
+    std::uint64_t mobile_count = 0;
+    std::int64_t next_mobile_id = 0, next_fixed_id = -1;
+    std::uint64_t layout_version = 0, removal_version = 0;
+  };
+  Counters counters() const {
+    return {mobile_count_, next_mobile_id_, next_fixed_id_, layout_version_, removal_version_};
+  }
+  void restore_counters(const Counters& c) {
+    mobile_count_ = c.mobile_count;
+    next_mobile_id_ = c.next_mobile_id;
+    next_fixed_id_ = c.next_fixed_id;
+    layout_version_ = c.layout_version;
+    removal_version_ = c.removal_version;
+  }
+
   // Hot state.
   std::vector<Vec2> position, velocity, force;
   std::vector<double> angle, omega, torque;

@@ -3,7 +3,10 @@
 // std::uniform_real_distribution is implementation-defined, so seeded runs would not
 // reproduce across standard libraries; we map the 64-bit engine output ourselves.
 #include <cstdint>
+#include <stdexcept>
 #include <random>
+#include <sstream>
+#include <string>
 
 namespace polydem {
 
@@ -16,6 +19,19 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
   // Index drawn with the given cumulative weights (last entry is the total).
+  // The engine's complete state as text (the standard's operator<<), for checkpoints: a stream
+  // restored with set_state continues with exactly the numbers the saved one would have drawn.
+  std::string state() const {
+    std::ostringstream out;
+    out << engine_;
+    return out.str();
+  }
+  void set_state(const std::string& text) {
+    std::istringstream in(text);
+    in >> engine_;
+    if (!in) throw std::runtime_error("not a random-stream state");
+  }
+
   template <class Container>
   std::size_t pick(const Container& cumulative) {
     const double u = uniform() * cumulative.back();

@@ -12,6 +12,8 @@ namespace polydem {
 
 struct World;
 class TaskSystem;
+class StateWriter;
+class StateReader;
 
 enum class StageKind { Broadphase, Narrowphase, Force, Integrator, Source, Boundary, Probe, Output };
 inline constexpr StageKind kAllStageKinds[] = {StageKind::Broadphase, StageKind::Narrowphase,
@@ -27,6 +29,13 @@ const char* describe(StageKind kind);
 class Stage {
  public:
   virtual ~Stage() = default;
+  // Checkpoints (engine/core/state_stream.hpp). A stage that keeps anything between steps that
+  // changes what it does next (a random stream, counters, a sample window, a file it appends
+  // to) writes all of it here and reads it back into a stage freshly built from the same case
+  // line. `world` is already restored when load_state is called. Default: nothing to keep.
+  // A stage that keeps such state and does not write it makes resumed runs differ.
+  virtual void save_state(StateWriter& /*out*/) const {}
+  virtual void load_state(StateReader& /*in*/, const World& /*world*/) {}
 };
 
 // Finds every pair (i < j) whose bounding boxes overlap, at least one body mobile; sorted.

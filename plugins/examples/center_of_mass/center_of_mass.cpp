@@ -35,6 +35,9 @@ class CenterOfMass final : public Output {
     csv_.write(w.output_dir, row.str());
   }
   void finish(const World&) override {}
+  // The series is the plugin's only state: how far its file got, for resumed runs.
+  void save_state(StateWriter& out) const override { csv_.save_state(out); }
+  void load_state(StateReader& in, const World& w) override { csv_.load_state(in, w.output_dir); }
 
  private:
   long long every_;

@@ -25,6 +25,8 @@ ThermoOutput::ThermoOutput(long long every, const std::string& file)
       csv_(file, "step,time,particles,contacts,kinetic_energy,rotational_energy,gravitational_energy,"
                  "contact_energy,total_energy") {}
 
+void ThermoOutput::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
+
 void ThermoOutput::observe(const World& w) {
   if (w.step % every_ != 0) return;
   std::size_t touching = 0;

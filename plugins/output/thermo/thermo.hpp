@@ -19,6 +19,8 @@ class ThermoOutput final : public Output {
   ThermoOutput(long long every, const std::string& file);
   void observe(const World& world) override;
   void finish(const World&) override {}
+  void save_state(StateWriter& out) const override { csv_.save_state(out); }
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   long long every_;

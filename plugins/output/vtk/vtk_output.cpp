@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
 
@@ -143,6 +144,37 @@ void VtkOutput::write_frame(const World& w) {
   // The collections last: they list only frames that are complete on disk.
   write_collection(w.output_dir + "/particles.pvd", particle_frames_);
   write_collection(w.output_dir + "/contacts.pvd", contact_frames_);
+}
+
+void VtkOutput::save_state(StateWriter& out) const {
+  out.put(last_written_);
+  for (const auto* frames : {&particle_frames_, &contact_frames_}) {
+    out.put<std::uint64_t>(frames->size());
+    for (const auto& [time, file] : *frames) {
+      out.put(time);
+      out.put(file);
+    }
+  }
+}
+
+void VtkOutput::load_state(StateReader& in, const World& w) {
+  in.get(last_written_);
+  for (auto* frames : {&particle_frames_, &contact_frames_}) {
+    frames->resize(in.get<std::uint64_t>());
+    for (auto& [time, file] : *frames) {
+      in.get(time);
+      in.get(file);
+    }
+  }
+  // Frames the killed run wrote after the checkpoint are written again, identical, when the
+  // resumed run gets there; until then the series must not list them.
+  if (particle_frames_.empty()) {
+    std::remove((w.output_dir + "/particles.pvd").c_str());
+    std::remove((w.output_dir + "/contacts.pvd").c_str());
+  } else {
+    write_collection(w.output_dir + "/particles.pvd", particle_frames_);
+    write_collection(w.output_dir + "/contacts.pvd", contact_frames_);
+  }
 }
 
 void VtkOutput::observe(const World& w) {

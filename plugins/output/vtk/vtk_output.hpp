@@ -20,6 +20,9 @@ class VtkOutput final : public Output {
   explicit VtkOutput(long long every) : every_(every) {}
   void observe(const World& world) override;
   void finish(const World& world) override;
+  // The frames listed so far; a resumed run rewrites the .pvd files to list just those.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   void write_frame(const World& world);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
 
@@ -62,6 +63,28 @@ void BasePressure::observe(const World& w) {
   }
   samples_.push_back(std::move(s));
   while (samples_.size() > p_.window) samples_.pop_front();
+}
+
+void BasePressure::save_state(StateWriter& out) const {
+  out.put(lo_);
+  out.put(bin_);
+  out.put<std::uint64_t>(bins_);
+  out.put<std::uint64_t>(samples_.size());
+  for (const Sample& s : samples_) {
+    out.put(s.force);
+    out.put(s.contacts);
+  }
+}
+
+void BasePressure::load_state(StateReader& in, const World&) {
+  in.get(lo_);
+  in.get(bin_);
+  bins_ = in.get<std::uint64_t>();
+  samples_.resize(in.get<std::uint64_t>());
+  for (Sample& s : samples_) {
+    in.get(s.force);
+    in.get(s.contacts);
+  }
 }
 
 std::vector<double> BasePressure::centres() const {

@@ -32,6 +32,9 @@ class BasePressure final : public Probe {
   std::vector<double> pressure() const;
   std::vector<double> contact_counts() const;
   double bin_width() const { return bin_; }
+  // The bins and the sample window.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   void lay_out_bins(const World& world, std::size_t floor);

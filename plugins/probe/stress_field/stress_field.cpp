@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
 
@@ -28,6 +29,28 @@ void StressField::observe(const World& w) {
   s.mean_diameter = s.positions.empty() ? 0.0 : diameters / static_cast<double>(s.positions.size());
   samples_.push_back(std::move(s));
   while (samples_.size() > p_.window) samples_.pop_front();
+}
+
+void StressField::save_state(StateWriter& out) const {
+  out.put<std::uint64_t>(samples_.size());
+  for (const Sample& s : samples_) {
+    out.put(s.positions);
+    out.put<std::uint64_t>(s.moments.size());
+    for (const Eigen::Matrix2d& m : s.moments)
+      for (int k = 0; k < 4; ++k) out.put(m(k % 2, k / 2));
+    out.put(s.mean_diameter);
+  }
+}
+
+void StressField::load_state(StateReader& in, const World&) {
+  samples_.resize(in.get<std::uint64_t>());
+  for (Sample& s : samples_) {
+    in.get(s.positions);
+    s.moments.resize(in.get<std::uint64_t>());
+    for (Eigen::Matrix2d& m : s.moments)
+      for (int k = 0; k < 4; ++k) in.get(m(k % 2, k / 2));
+    in.get(s.mean_diameter);
+  }
 }
 
 std::vector<StressCell> StressField::cells(std::size_t& columns) const {

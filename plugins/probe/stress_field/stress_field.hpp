@@ -37,6 +37,9 @@ class StressField final : public Probe {
   void finish(const World& world) override;
   // The grid over the last sample's particles, averaged over the window.
   std::vector<StressCell> cells(std::size_t& columns) const;
+  // The sample window.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   StressFieldParameters p_;

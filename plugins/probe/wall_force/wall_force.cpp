@@ -7,6 +7,8 @@
 
 namespace polydem {
 
+void WallForceProbe::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
+
 void WallForceProbe::observe(const World& w) {
   if (w.step % every_ != 0) return;
   const ParticleStore& b = w.bodies;

@@ -12,6 +12,8 @@ class WallForceProbe final : public Probe {
       : every_(every), csv_(file, "step,time,wall,fx,fy,torque") {}
   void observe(const World& world) override;
   void finish(const World&) override {}
+  void save_state(StateWriter& out) const override { csv_.save_state(out); }
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   long long every_;

@@ -3,10 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "source/common/placement.hpp"
 
 namespace polydem {
+
+void FillRegion::save_state(StateWriter& out) const { out.put(done_); }
+
+void FillRegion::load_state(StateReader& in, const World&) { in.get(done_); }
 
 void FillRegion::insert(World& world) {
   if (done_) return;

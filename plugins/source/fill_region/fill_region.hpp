@@ -24,6 +24,9 @@ class FillRegion final : public Source {
  public:
   explicit FillRegion(const FillRegionParameters& p) : p_(p) {}
   void insert(World& world) override;
+  // Whether it has placed its particles: a resumed run must not place them again.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   FillRegionParameters p_;

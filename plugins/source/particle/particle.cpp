@@ -2,10 +2,15 @@
 
 #include <stdexcept>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "source/common/placement.hpp"
 
 namespace polydem {
+
+void SingleParticle::save_state(StateWriter& out) const { out.put(done_); }
+
+void SingleParticle::load_state(StateReader& in, const World&) { in.get(done_); }
 
 void SingleParticle::insert(World& world) {
   if (done_) return;

@@ -23,6 +23,9 @@ class SingleParticle final : public Source {
  public:
   explicit SingleParticle(const ParticleParameters& p) : p_(p) {}
   void insert(World& world) override;
+  // Whether it has placed its particles: a resumed run must not place them again.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   ParticleParameters p_;

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
+#include "core/world_state.hpp"
 #include "source/common/placement.hpp"
 
 namespace polydem {
@@ -44,6 +46,26 @@ void PointSource::insert(World& world) {
     drawn_ = false;
     ++inserted_;
   }
+}
+
+void PointSource::save_state(StateWriter& out) const {
+  out.put(rng_.state());
+  out.put(inserted_);
+  out.put(worst_delay_);
+  out.put(drawn_);
+  out.put<std::uint64_t>(class_);
+  out.put(radius_);
+  save_shape(shape_, out);  // the particle drawn and still waiting for a free spot
+}
+
+void PointSource::load_state(StateReader& in, const World&) {
+  rng_.set_state(in.get_string());
+  in.get(inserted_);
+  in.get(worst_delay_);
+  in.get(drawn_);
+  class_ = in.get<std::uint64_t>();
+  in.get(radius_);
+  shape_ = load_shape(in);
 }
 
 bool PointSource::plan(const World& world, long long last_step, std::vector<PlannedInsertion>& out) const {

@@ -27,6 +27,8 @@ class PointSource final : public Source {
   bool done() const override { return inserted_ >= p_.count; }
   bool plan(const World& world, long long last_step, std::vector<PlannedInsertion>& out) const override;
   double worst_delay() const { return worst_delay_; }
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   // Draws the next particle's size and shape into the pending slot (drawn_ set).

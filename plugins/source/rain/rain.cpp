@@ -2,10 +2,21 @@
 
 #include <cmath>
 
+#include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "source/common/placement.hpp"
 
 namespace polydem {
+
+void Rain::save_state(StateWriter& out) const {
+  out.put(rng_.state());
+  out.put(inserted_);
+}
+
+void Rain::load_state(StateReader& in, const World&) {
+  rng_.set_state(in.get_string());
+  in.get(inserted_);
+}
 
 void Rain::insert(World& world) {
   constexpr int kTries = 20;

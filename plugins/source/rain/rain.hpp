@@ -23,6 +23,8 @@ class Rain final : public Source {
   explicit Rain(const RainParameters& p) : p_(p), rng_(p.mix.seed) {}
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   RainParameters p_;

@@ -1,0 +1,171 @@
+#include "world_state.hpp"
+
+namespace polydem {
+
+void save_shape(const Shape& s, StateWriter& out) {
+  out.put(s.kind);
+  out.put(s.radius);
+  out.put(s.area);
+  out.put(s.second_moment);
+  out.put(s.vertices);
+  out.put(s.edge_normals);
+}
+
+Shape load_shape(StateReader& in) {
+  Shape s;
+  in.get(s.kind);
+  in.get(s.radius);
+  in.get(s.area);
+  in.get(s.second_moment);
+  in.get(s.vertices);
+  in.get(s.edge_normals);
+  return s;
+}
+
+void save_shapes(const ShapeLibrary& shapes, StateWriter& out) {
+  const std::size_t h = out.begin_block("shapes");
+  out.put<std::uint64_t>(shapes.size());
+  for (std::uint32_t k = 0; k < shapes.size(); ++k) save_shape(shapes[k], out);
+  out.end_block(h);
+}
+
+void load_shapes(StateReader& outer, ShapeLibrary& shapes) {
+  StateReader in = outer.block("shapes");
+  if (shapes.size() != 0) throw StateError(in.what() + ": the shape library is not empty");
+  const auto n = in.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    Shape s = load_shape(in);
+    // Stored shapes are distinct, so adding them in order gives each its old index back.
+    if (shapes.add(std::move(s)) != k) throw StateError(in.what() + ": shape " + std::to_string(k) + " repeats an earlier one");
+  }
+  in.expect_end();
+}
+
+void save_bodies(const ParticleStore& b, StateWriter& out) {
+  const std::size_t h = out.begin_block("bodies");
+  out.put(b.counters());
+  out.put(b.position);
+  out.put(b.velocity);
+  out.put(b.force);
+  out.put(b.angle);
+  out.put(b.omega);
+  out.put(b.torque);
+  out.put(b.inv_mass);
+  out.put(b.inv_inertia);
+  out.put(b.mass);
+  out.put(b.inertia);
+  out.put(b.radius);
+  out.put(b.shape);
+  out.put(b.flags);
+  out.put(b.position_derivatives);
+  out.put(b.angle_derivatives);
+  out.put(b.id);
+  out.put(b.pour_time);
+  out.put(b.size_class);
+  out.end_block(h);
+}
+
+void load_bodies(StateReader& outer, ParticleStore& b) {
+  StateReader in = outer.block("bodies");
+  b.restore_counters(in.get<ParticleStore::Counters>());
+  in.get(b.position);
+  in.get(b.velocity);
+  in.get(b.force);
+  in.get(b.angle);
+  in.get(b.omega);
+  in.get(b.torque);
+  in.get(b.inv_mass);
+  in.get(b.inv_inertia);
+  in.get(b.mass);
+  in.get(b.inertia);
+  in.get(b.radius);
+  in.get(b.shape);
+  in.get(b.flags);
+  in.get(b.position_derivatives);
+  in.get(b.angle_derivatives);
+  in.get(b.id);
+  in.get(b.pour_time);
+  in.get(b.size_class);
+  in.expect_end();
+  const std::size_t n = b.position.size();
+  for (std::size_t size : {b.velocity.size(), b.force.size(), b.angle.size(), b.omega.size(), b.torque.size(),
+                           b.inv_mass.size(), b.inv_inertia.size(), b.mass.size(), b.inertia.size(), b.radius.size(),
+                           b.shape.size(), b.flags.size(), b.position_derivatives.size(),
+                           b.angle_derivatives.size(), b.id.size(), b.pour_time.size(), b.size_class.size()})
+    if (size != n) throw StateError(in.what() + ": the body arrays differ in length");
+}
+
+void save_contacts(const ContactTable& contacts, StateWriter& out) {
+  const std::size_t h = out.begin_block("contacts");
+  out.put<std::uint64_t>(contacts.size());
+  for (const Contact& c : contacts.records()) {
+    out.put(c.i);
+    out.put(c.j);
+    out.put(c.touching);
+    out.put(c.distance);
+    out.put(c.normal);
+    out.put(c.point);
+    out.put(c.feature_i);
+    out.put(c.feature_j);
+    out.put(c.tangential_spring);
+    out.put(c.old_area);
+    out.put(c.force);
+    out.put(c.torque_i);
+    out.put(c.torque_j);
+  }
+  out.end_block(h);
+}
+
+void load_contacts(StateReader& outer, ContactTable& contacts) {
+  StateReader in = outer.block("contacts");
+  std::vector<Contact>& records = contacts.records();
+  records.resize(in.get<std::uint64_t>());
+  for (Contact& c : records) {
+    in.get(c.i);
+    in.get(c.j);
+    in.get(c.touching);
+    in.get(c.distance);
+    in.get(c.normal);
+    in.get(c.point);
+    in.get(c.feature_i);
+    in.get(c.feature_j);
+    in.get(c.tangential_spring);
+    in.get(c.old_area);
+    in.get(c.force);
+    in.get(c.torque_i);
+    in.get(c.torque_j);
+  }
+  in.expect_end();
+}
+
+void save_world(const World& w, StateWriter& out) {
+  const std::size_t h = out.begin_block("world");
+  out.put(w.gravity);
+  out.put(w.dt);
+  out.put(w.time);
+  out.put(w.step);
+  out.put<std::uint64_t>(w.removed_particles);
+  save_shapes(w.shapes, out);
+  save_bodies(w.bodies, out);
+  save_contacts(w.contacts, out);
+  out.end_block(h);
+}
+
+void load_world(StateReader& outer, World& w) {
+  StateReader in = outer.block("world");
+  in.get(w.gravity);
+  in.get(w.dt);
+  in.get(w.time);
+  in.get(w.step);
+  w.removed_particles = in.get<std::uint64_t>();
+  load_shapes(in, w.shapes);
+  load_bodies(in, w.bodies);
+  load_contacts(in, w.contacts);
+  in.expect_end();
+  for (std::size_t i = 0; i < w.bodies.size(); ++i)
+    if (w.bodies.shape[i] >= w.shapes.size()) throw StateError(in.what() + ": a body refers to a missing shape");
+  for (const Contact& c : w.contacts.records())
+    if (c.i >= c.j || c.j >= w.bodies.size()) throw StateError(in.what() + ": a contact refers to a missing body");
+}
+
+}  // namespace polydem
