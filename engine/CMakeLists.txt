@@ -18,6 +18,7 @@ add_library(polydem_engine SHARED
   geom/shape_generator.cpp
   geom/polygon_overlap.cpp
   sim/simulation.cpp
+  sim/simulation_state.cpp
   io/atomic_file.cpp
   io/run_report.cpp
   io/csv_series.cpp

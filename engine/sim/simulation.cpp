@@ -36,35 +36,38 @@ Simulation::Simulation(const Registry& registry, TaskSystem& tasks) : registry_(
 
 Simulation::~Simulation() = default;
 
-void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage) {
-  auto name_slot = [&]() -> std::string& {
-    for (auto& [kind, name] : names_)
-      if (kind == to_string(info.kind)) return name;
-    names_.emplace_back(to_string(info.kind), "");
-    return names_.back().second;
+void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act) {
+  // One slot per kind for the four core stages (a later line replaces the stage in place).
+  auto single = [&](Stage* s) {
+    for (StageSlot& slot : slots_)
+      if (slot.kind == to_string(info.kind)) {
+        slot = {slot.kind, info.name, s};
+        return;
+      }
+    slots_.push_back({to_string(info.kind), info.name, s});
   };
   switch (info.kind) {
-    case StageKind::Broadphase: broadphase_ = stage_cast<Broadphase>(std::move(stage), info); name_slot() = info.name; break;
-    case StageKind::Narrowphase: narrowphase_ = stage_cast<Narrowphase>(std::move(stage), info); name_slot() = info.name; break;
-    case StageKind::Force: force_ = stage_cast<ForceLaw>(std::move(stage), info); name_slot() = info.name; break;
-    case StageKind::Integrator: integrator_ = stage_cast<Integrator>(std::move(stage), info); name_slot() = info.name; break;
+    case StageKind::Broadphase: broadphase_ = stage_cast<Broadphase>(std::move(stage), info); single(broadphase_.get()); break;
+    case StageKind::Narrowphase: narrowphase_ = stage_cast<Narrowphase>(std::move(stage), info); single(narrowphase_.get()); break;
+    case StageKind::Force: force_ = stage_cast<ForceLaw>(std::move(stage), info); single(force_.get()); break;
+    case StageKind::Integrator: integrator_ = stage_cast<Integrator>(std::move(stage), info); single(integrator_.get()); break;
     case StageKind::Source:
       sources_.push_back(stage_cast<Source>(std::move(stage), info));
-      names_.emplace_back("source", info.name);
+      slots_.push_back({"source", info.name, sources_.back().get()});
       // Sources act as soon as they are declared (as LAMMPS's create_atoms does), so that the
       // particles they place exist, with forces, before the first step; later calls come once
       // per step, for sources that pour over time.
-      sources_.back()->insert(world_);
+      if (act) sources_.back()->insert(world_);
       break;
     case StageKind::Boundary:
       boundaries_.push_back(stage_cast<Boundary>(std::move(stage), info));
-      names_.emplace_back("boundary", info.name);
-      boundaries_.back()->create(world_);
+      slots_.push_back({"boundary", info.name, boundaries_.back().get()});
+      if (act) boundaries_.back()->create(world_);
       break;
     case StageKind::Probe:
     case StageKind::Output:
       observers_.push_back(stage_cast<Observer>(std::move(stage), info));
-      names_.emplace_back(to_string(info.kind), info.name);
+      slots_.push_back({to_string(info.kind), info.name, observers_.back().get()});
       break;
   }
 }
@@ -82,11 +85,14 @@ void Simulation::ensure_core_stages() {
   world_.force_law = force_.get();
 }
 
-void Simulation::execute(CaseScript& script, RunMonitor* monitor) {
+void Simulation::execute(CaseScript& script, RunMonitor* monitor) { execute_from(script, 0, monitor); }
+
+void Simulation::execute_from(CaseScript& script, std::size_t first, RunMonitor* monitor) {
   const long long total = script.total_steps();
-  for (Command& c : script.commands) {
+  for (std::size_t k = first; k < script.commands.size(); ++k) {
     if (interrupted_) return;
-    execute(c, total, monitor);
+    position_.command = k;
+    execute(script.commands[k], total, monitor);
   }
 }
 
@@ -146,32 +152,42 @@ bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
     settle_requested_ = true;
     settled_time_.reset();
   }
-  std::optional<double> calm_since;  // when the heap last became calm
-  bool settled = false;
-  for (long long k = 0; k < steps && !settled; ++k) {
+  position_.steps_done = 0;
+  position_.settled = false;
+  calm_since_.reset();
+  return advance(steps, total_steps, monitor, settle);
+}
+
+bool Simulation::advance(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle) {
+  while (position_.steps_done < steps && !position_.settled) {
     step();
     ++steps_run_;
-    if (monitor) {
-      monitor->step_done(world_, steps_run_, total_steps);
-      if (monitor->stop_requested()) {
-        interrupted_ = true;
-        break;
+    ++position_.steps_done;
+    if (monitor) monitor->step_done(world_, steps_run_, total_steps);
+    if (settle && world_.step % 100 == 0) {
+      bool pouring = false;
+      for (const auto& s : sources_) pouring = pouring || !s->done();
+      if (pouring || heap_agitation() > settle->tolerance) {
+        calm_since_.reset();
+      } else {
+        if (!calm_since_) calm_since_ = world_.time;
+        if (world_.time - *calm_since_ >= settle->hold) {
+          position_.settled = true;
+          settled_time_ = world_.time;
+          inform("settled at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) + " s)");
+        }
       }
     }
-    if (!settle || world_.step % 100 != 0) continue;
-    bool pouring = false;
-    for (const auto& s : sources_) pouring = pouring || !s->done();
-    if (pouring || heap_agitation() > settle->tolerance) {
-      calm_since.reset();
-      continue;
-    }
-    if (!calm_since) calm_since = world_.time;
-    if (world_.time - *calm_since >= settle->hold) {
-      settled = true;
-      settled_time_ = world_.time;
-      inform("settled at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) + " s)");
+    // The checkpoint comes after the settle rule has seen the step, so that it holds the
+    // rule's progress for exactly that step; a stop request gets one as well.
+    const bool stop = monitor && monitor->stop_requested();
+    if (checkpoint && (stop || (checkpoint_every > 0 && world_.step % checkpoint_every == 0))) checkpoint(*this);
+    if (stop) {
+      interrupted_ = true;
+      break;
     }
   }
+  const bool settled = position_.settled;
   if (settle && !settled && !interrupted_)
     warn("not settled after " + std::to_string(steps) + " steps (t = " + fmt(world_.time) +
          " s): raise the step count, or the damping, or loosen 'tolerance'");
@@ -279,6 +295,10 @@ void Simulation::finish() {
   for (auto& o : observers_) o->finish(world_);
 }
 
-std::vector<std::pair<std::string, std::string>> Simulation::pipeline() const { return names_; }
+std::vector<std::pair<std::string, std::string>> Simulation::pipeline() const {
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const StageSlot& slot : slots_) names.emplace_back(slot.kind, slot.name);
+  return names;
+}
 
 }  // namespace polydem

@@ -34,6 +34,9 @@ class RunMonitor {
   virtual bool stop_requested() const { return false; }
 };
 
+class StateWriter;
+class StateReader;
+
 class Simulation {
  public:
   Simulation(const Registry& registry, TaskSystem& tasks);
@@ -74,11 +77,44 @@ class Simulation {
   // Names of the plugins in use, by kind, for the summary.
   std::vector<std::pair<std::string, std::string>> pipeline() const;
 
+  // Checkpoints (engine/io/checkpoint_directory.hpp writes the files). `checkpoint` is called
+  // after every finished step whose number is a multiple of `checkpoint_every` (0: never), and
+  // after the step a stop request ended the run on.
+  std::function<void(const Simulation&)> checkpoint;
+  long long checkpoint_every = 0;
+  // Where the script stands: the command being executed (a run), how many of its steps are
+  // done, and whether it settled (then it is over whatever its step count).
+  struct ScriptPosition {
+    std::uint64_t command = 0;
+    long long steps_done = 0;
+    bool settled = false;
+  };
+  const ScriptPosition& position() const { return position_; }
+  // Everything needed to go on from here: the script position, the world, this loop's own
+  // counters (the settle rule's progress among them) and every stage's state, in stage order.
+  void save_state(StateWriter& out) const;
+  // Goes on with `script` from state that save_state wrote for the same script: rebuilds the
+  // stages of the commands already done without letting them act (no source inserts again, no
+  // wall is created again), restores the state, finishes the run command the checkpoint was
+  // taken in without a new setup pass (it would change the forces the next step starts from)
+  // and executes the rest. Throws StateError when the state does not fit the script.
+  void resume(CaseScript& script, StateReader& state, RunMonitor* monitor);
+  // resume's two halves: restore leaves the simulation exactly as save_state found it (a
+  // second save_state writes the same bytes); go_on finishes the run command and the rest.
+  void restore(CaseScript& script, StateReader& state);
+  void go_on(CaseScript& script, RunMonitor* monitor);
+
   // Where warnings and notes go (stderr by default).
   std::function<void(const std::string&)> warn, inform;
 
  private:
-  void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage);
+  // `act`: let a source insert and a boundary create its walls now (not when resuming).
+  void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act = true);
+  void execute_from(CaseScript& script, std::size_t first, RunMonitor* monitor);
+  // The steps of the current run command from position_.steps_done on; see run().
+  bool advance(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle);
+  void load_loop_state(StateReader& in);
+  void load_stage_states(StateReader& in);
   void ensure_core_stages();
   void compute_forces();  // broadphase .. sum
   void step();
@@ -99,7 +135,13 @@ class Simulation {
   std::vector<std::unique_ptr<Source>> sources_;
   std::vector<std::unique_ptr<Boundary>> boundaries_;
   std::vector<std::unique_ptr<Observer>> observers_;
-  std::vector<std::pair<std::string, std::string>> names_;  // kind, plugin name
+  // Every stage in use, in the order the case declared them (a replaced one keeps its place):
+  // the summary's pipeline and the order of the stages' checkpoint blocks.
+  struct StageSlot {
+    std::string kind, name;
+    Stage* stage;
+  };
+  std::vector<StageSlot> slots_;
   PairList pairs_;
   std::size_t checked_bodies_ = 0;  // body count when the time step was last checked
   bool warned_timestep_ = false;
@@ -107,6 +149,8 @@ class Simulation {
   std::optional<double> settled_time_;
   bool settle_requested_ = false;
   bool interrupted_ = false;
+  ScriptPosition position_;
+  std::optional<double> calm_since_;  // when the heap last became calm, in the current run
 };
 
 }  // namespace polydem
