@@ -12,6 +12,7 @@ add_library(polydem_engine SHARED
   sched/thread_pool.cpp
   case/case_error.cpp
   case/case_reader.cpp
+  case/case_fingerprint.cpp
   geom/bounding_box.cpp
   geom/disc_contacts.cpp
   geom/polygon_distance.cpp

@@ -25,7 +25,7 @@ bool valid_variable_name(const std::string& name) {
 }
 
 const char* const kCommandList =
-    "variable, timestep, gravity, plugin, run, broadphase, narrowphase, force, integrator, source, "
+    "variable, timestep, gravity, plugin, run, checkpoint, broadphase, narrowphase, force, integrator, source, "
     "boundary, probe, output";
 
 class Reader {
@@ -122,6 +122,8 @@ class Reader {
     for (std::size_t k = 0; k < words.size(); ++k)
       if (!(k == 1 && words[0].text == "variable")) substitute(words[k]);
     const std::string& cmd = words[0].text;
+    resolved_.clear();
+    for (const Word& w : words) resolved_ += (resolved_.empty() ? "" : " ") + w.text;
 
     if (cmd == "variable") {
       expect_count(words, 3, "variable NAME VALUE");
@@ -180,6 +182,17 @@ class Reader {
       script_.commands.push_back(std::move(c));
       return;
     }
+    if (cmd == "checkpoint") {
+      expect_count(words, 3, "checkpoint every N (steps; 0: never)");
+      if (words[1].text != "every") fail(&words[1], "expected 'every'; usage: checkpoint every N (steps; 0: never)");
+      ParamSpec spec{"checkpoint", ParamType::Integer, std::nullopt, "steps", "", {}, 0.0, std::nullopt};
+      try {
+        script_.checkpoint_every = parse_integer(spec, words[2].text);
+      } catch (const ParamError& e) {
+        fail(&words[2], e.what());
+      }
+      return;
+    }
     if (cmd == "plugin") {
       if (words.size() < 2 || words[1].text != "load")
         fail(words.size() < 2 ? &words[0] : &words[1], "expected 'plugin load PATH'");
@@ -203,6 +216,7 @@ class Reader {
     Command c;
     c.type = type;
     c.where = at(&w);
+    c.text = resolved_;
     return c;
   }
 
@@ -242,6 +256,7 @@ class Reader {
   CaseScript script_;
   int line_no_ = 0;
   std::string line_text_;
+  std::string resolved_;  // the current line's words after substitution
   bool have_timestep_ = false;
 };
 

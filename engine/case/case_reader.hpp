@@ -7,6 +7,7 @@
 // Commands:
 //   variable NAME VALUE          timestep DT            gravity GX GY
 //   plugin load PATH             run N [until settled [tolerance R] [hold T]]
+//   checkpoint every N           (a setting of the whole run; see CaseScript)
 //   broadphase|narrowphase|force|integrator NAME [key value]...   (one of each; a new line replaces)
 //   source|boundary|probe|output NAME [key value]...              (any number)
 #include <map>

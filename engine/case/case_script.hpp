@@ -18,6 +18,7 @@ enum class CommandType { Timestep, Gravity, Stage, Run };
 struct Command {
   CommandType type = CommandType::Run;
   CaseLocation where;
+  std::string text;            // the line's words after substitution, one blank apart
   double timestep = 0;         // Timestep
   Vec2 gravity{0, 0};          // Gravity
   long long steps = 0;         // Run
@@ -34,6 +35,9 @@ struct CaseScript {
   std::string path;
   std::vector<Command> commands;
   std::map<std::string, std::string> variables;  // final values, for the run's summary
+  // `checkpoint every N` (the last such line; 0: none). A setting of the whole run, not a
+  // command in the sequence: it changes no physics, so a checkpoint's case check ignores it.
+  long long checkpoint_every = 0;
   long long total_steps() const {
     long long n = 0;
     for (const auto& c : commands)
