@@ -24,6 +24,8 @@ add_library(polydem_engine SHARED
   io/run_report.cpp
   io/csv_series.cpp
   io/json_text.cpp
+  io/checkpoint_format.cpp
+  io/checkpoint_directory.cpp
   export/model_export.cpp
 )
 target_include_directories(polydem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})

@@ -11,7 +11,9 @@
 #include "export_command.hpp"
 #include "builtin_plugins.hpp"
 #include "case/case_reader.hpp"
+#include "core/state_stream.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint_directory.hpp"
 #include "io/run_report.hpp"
 #include "plugin_listing.hpp"
 #include "progress.hpp"
@@ -24,6 +26,7 @@ const char* const kUsage = R"(polydem - a discrete-element engine for 2D convex 
 
 usage:
   polydem run CASE [--threads N] [--out DIR] [-var NAME VALUE]... [--check] [--quiet]
+              [--checkpoint-every N] [--resume]
   polydem plugins [KIND]
   polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
   polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
@@ -37,6 +40,14 @@ run        executes the case file CASE (LAMMPS style: one command per line, '#' 
   -var NAME VALUE sets ${NAME}; wins over the case file's 'variable' lines (repeatable)
   --check         reads and checks the whole case, runs nothing
   --quiet         no progress bar or log lines
+  --checkpoint-every N
+                  writes the complete state to DIR/checkpoint/ every N steps (the newest two
+                  are kept); wins over the case's 'checkpoint every N'; 0: never
+  --resume        goes on from the newest whole checkpoint in DIR/checkpoint/ (a damaged one
+                  is skipped, saying so) and ends exactly as a run never stopped would: same
+                  state_hash, same final.csv, same series. Give the same case, -var values and
+                  --out; the thread count may differ. Refused if the case's commands changed;
+                  exit 1 if there is no checkpoint. A run without --resume deletes old ones.
 plugins    lists every plugin of every kind (or of KIND: broadphase, narrowphase, force,
            integrator, source, boundary, probe, output) with parameters, units and defaults
 export     writes the case as a model every DEM code can run (DIR/model.json) and, with a
@@ -54,13 +65,15 @@ and whatever the case's probes and outputs write.
 
 exit status: 0 done, 1 the case or the run failed (the message says where), 2 bad usage,
 3 stopped by SIGINT/SIGTERM (Ctrl-C) after a finished step, with every output written
+and a checkpoint to go on from with --resume (the message gives the command)
 )";
 
 struct RunOptions {
   std::string case_path, out_dir;
   unsigned threads = 0;
   Variables vars;
-  bool check = false, quiet = false;
+  bool check = false, quiet = false, resume = false;
+  long long checkpoint_every = -1;  // -1: as the case says
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -87,6 +100,14 @@ RunOptions parse_run(int argc, char** argv) {
     } else if (a == "-var" || a == "--var") {
       const std::string name = value("NAME VALUE");
       o.vars[name] = value("a VALUE after NAME");
+    } else if (a == "--checkpoint-every") {
+      const std::string v = value("a step count");
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 0) usage_error("--checkpoint-every expects a whole number of steps (0: never), got '" + v + "'");
+      o.checkpoint_every = n;
+    } else if (a == "--resume") {
+      o.resume = true;
     } else if (a == "--check") {
       o.check = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -121,6 +142,21 @@ void print_stage_table(const Simulation& sim, double wall) {
             << std::defaultfloat;
 }
 
+// The command line that goes on from the last checkpoint: this one with --resume.
+std::string resume_command(int argc, char** argv) {
+  std::string line;
+  bool has_resume = false;
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = k == 0 ? "polydem" : argv[k];
+    has_resume = has_resume || a == "--resume";
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=,:+@") == std::string::npos;
+    std::string quoted = "'";
+    for (char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += (k ? " " : "") + (plain ? a : quoted + "'");
+  }
+  return has_resume ? line : line + " --resume";
+}
+
 int run_command(int argc, char** argv) {
   const RunOptions o = parse_run(argc, argv);
   Registry registry;
@@ -147,16 +183,43 @@ int run_command(int argc, char** argv) {
   ThreadPoolTaskSystem tasks(o.threads);
   Simulation sim(registry, tasks);
   sim.world().output_dir = o.out_dir;
+  const CheckpointDirectory checkpoints(o.out_dir);
+  LoadedCheckpoint resume_from;
+  try {
+    if (o.resume) {
+      resume_from = load_newest_checkpoint(checkpoints, [](const std::string& m) { std::cerr << "polydem: warning: " << m << "\n"; });
+    } else if (const std::size_t stale = checkpoints.clear(); stale > 0 && !o.quiet) {
+      // They describe the run whose outputs this one overwrites: resuming from them would mix two runs.
+      std::cerr << "polydem: removed " << stale << " checkpoint" << (stale > 1 ? "s" : "") << " of an earlier run from "
+                << checkpoints.path() << "/ (this run starts over)\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "polydem: " << e.what() << (o.resume ? "; run without --resume to start from the beginning" : "") << "\n";
+    return 1;
+  }
+  sim.checkpoint_every = o.checkpoint_every >= 0 ? o.checkpoint_every : script.checkpoint_every;
+  std::string last_checkpoint;
+  sim.checkpoint = [&](const Simulation& s) { last_checkpoint = checkpoints.write(s, script); };
   ProgressMonitor progress(o.quiet);
-  if (!o.quiet)
+  if (!o.quiet) {
     std::cerr << "polydem: " << o.case_path << ", " << script.total_steps() << " steps on " << o.threads
               << " thread" << (o.threads > 1 ? "s" : "") << ", output in " << o.out_dir << "/\n";
+    if (sim.checkpoint_every > 0)
+      std::cerr << "polydem: a checkpoint every " << sim.checkpoint_every << " steps in " << checkpoints.path() << "/\n";
+    if (o.resume) std::cerr << "polydem: resuming from " << resume_from.path << " (step " << resume_from.step << ")\n";
+  }
   watch_stop_signals();
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   try {
-    sim.execute(script, &progress);
+    if (o.resume) resume_from_checkpoint(sim, script, resume_from, &progress);
+    else sim.execute(script, &progress);
     sim.finish();
+  } catch (const StateError& e) {
+    // Nothing ran: leave the outputs of the run being resumed as they are.
+    progress.end();
+    std::cerr << "polydem: cannot resume: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     progress.end();
     std::cerr << "polydem: error: " << e.what() << "\n";
@@ -166,7 +229,8 @@ int run_command(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
     write_final_csv(o.out_dir + "/final.csv", sim.world().bodies);
-    write_summary_json(o.out_dir + "/summary.json", sim, script, {o.case_path, o.threads, wall});
+    write_summary_json(o.out_dir + "/summary.json", sim, script,
+                       {o.case_path, o.threads, wall, o.resume ? resume_from.step : -1});
   } catch (const std::exception& e) {
     std::cerr << "polydem: error: " << e.what() << "\n";
     return 1;
@@ -175,7 +239,10 @@ int run_command(int argc, char** argv) {
   if (sim.interrupted()) {
     std::cerr << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
               << sim.world().time << " s); all outputs in " << o.out_dir
-              << "/ are complete for that step. There are no checkpoints yet: running the case again starts over.\n";
+              << "/ are complete for that step.\n";
+    if (!last_checkpoint.empty())
+      std::cerr << "polydem: checkpoint " << last_checkpoint << " written; to go on:\n  " << resume_command(argc, argv)
+                << "\n";
     return kExitInterrupted;
   }
   if (status == 0 && !o.quiet)

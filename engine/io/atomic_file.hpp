@@ -11,6 +11,11 @@ namespace polydem {
 // when the file cannot be written (disk full, no permission).
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill);
 
+// The same for bytes already in memory (checkpoints), made durable before they become visible
+// and after: the data is fsynced before the rename, the directory after it, so that even a
+// power cut leaves the old file or the complete new one.
+void write_bytes_atomically(const std::string& path, const std::string& bytes);
+
 // Creates the directory and its parents; throws std::runtime_error naming the path on failure.
 void make_directories(const std::string& path);
 

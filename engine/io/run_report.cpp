@@ -79,6 +79,7 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
     out << "  \"contacts\": " << touching << ",\n";
     out << "  \"candidate_pairs\": " << w.contacts.size() << ",\n";
     out << "  \"removed_particles\": " << w.removed_particles << ",\n";
+    if (facts.resumed_from_step >= 0) out << "  \"resumed_from_step\": " << facts.resumed_from_step << ",\n";
     out << "  \"interrupted\": " << (sim.interrupted() ? "true" : "false") << ",\n";
     if (sim.settle_requested()) {
       out << "  \"settled\": " << (sim.settled_time() ? "true" : "false") << ",\n";

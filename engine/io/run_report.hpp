@@ -25,6 +25,7 @@ struct RunFacts {
   std::string case_path;
   unsigned threads = 1;
   double wall_seconds = 0;
+  std::int64_t resumed_from_step = -1;  // the checkpoint's step when resumed; -1 otherwise
 };
 void write_summary_json(const std::string& path, const Simulation& sim, const CaseScript& script,
                         const RunFacts& facts);

@@ -1,0 +1,106 @@
+#include "checkpoint_directory.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "case/case_fingerprint.hpp"
+#include "checkpoint_format.hpp"
+#include "core/state_stream.hpp"
+
+namespace polydem {
+namespace {
+
+constexpr const char* kPrefix = "step_";
+constexpr const char* kSuffix = ".ckpt";
+
+// The step in a checkpoint's file name, or -1 for any other file (temporaries included).
+std::int64_t step_of(const std::string& name) {
+  const std::string prefix = kPrefix, suffix = kSuffix;
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return -1;
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::stoll(digits);
+}
+
+}  // namespace
+
+std::string checkpoint_payload(const Simulation& sim, const CaseScript& script) {
+  StateWriter out;
+  const std::vector<std::string> commands = resolved_commands(script);
+  const std::size_t h = out.begin_block("case");
+  out.put(case_fingerprint(commands));
+  out.put(commands);
+  out.end_block(h);
+  sim.save_state(out);
+  return out.take();
+}
+
+std::string CheckpointDirectory::write(const Simulation& sim, const CaseScript& script) const {
+  make_directories(dir_);
+  char name[64];
+  std::snprintf(name, sizeof name, "%s%012lld%s", kPrefix, static_cast<long long>(sim.world().step), kSuffix);
+  const std::string path = dir_ + "/" + name;
+  write_bytes_atomically(path, seal_checkpoint(checkpoint_payload(sim, script)));
+  // Only once the new one is durable do the old ones go; two stay, so a damaged newest one
+  // (a disk that lied about fsync) still leaves one to resume from.
+  const std::vector<CheckpointFile> files = list();
+  for (std::size_t k = 2; k < files.size(); ++k) std::remove(files[k].path.c_str());
+  return path;
+}
+
+std::vector<CheckpointFile> CheckpointDirectory::list() const {
+  std::vector<CheckpointFile> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::int64_t step = step_of(entry.path().filename().string());
+    if (step >= 0) files.push_back({entry.path().string(), step});
+  }
+  std::sort(files.begin(), files.end(), [](const CheckpointFile& a, const CheckpointFile& b) { return a.step > b.step; });
+  return files;
+}
+
+std::size_t CheckpointDirectory::clear() const {
+  const std::vector<CheckpointFile> files = list();
+  for (const CheckpointFile& f : files) std::remove(f.path.c_str());
+  return files.size();
+}
+
+LoadedCheckpoint load_newest_checkpoint(const CheckpointDirectory& dir, const std::function<void(const std::string&)>& warn) {
+  const std::vector<CheckpointFile> files = dir.list();
+  if (files.empty()) throw StateError("no checkpoint in " + dir.path() + "/ to resume from");
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    std::ifstream in(files[k].path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    try {
+      LoadedCheckpoint loaded{files[k].path, files[k].step, unseal_checkpoint(bytes.str(), files[k].path)};
+      return loaded;
+    } catch (const StateError& e) {
+      warn(std::string(e.what()) + (k + 1 < files.size() ? "; trying the one before, " + files[k + 1].path : ""));
+    }
+  }
+  throw StateError("no usable checkpoint in " + dir.path() + "/ (every one is damaged, see above)");
+}
+
+void resume_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint, RunMonitor* monitor) {
+  StateReader in(checkpoint.payload, checkpoint.path);
+  StateReader c = in.block("case");
+  const auto fingerprint = c.get<std::uint64_t>();
+  std::vector<std::string> commands;
+  c.get(commands);
+  c.expect_end();
+  const std::string difference = case_difference(script, commands);
+  if (!difference.empty() || fingerprint != case_fingerprint(resolved_commands(script)))
+    throw StateError(checkpoint.path + " belongs to another version of the case, which would take another course: " +
+                     difference + ". Restore the case (and its -var values), or run without --resume to start over");
+  sim.resume(script, in, monitor);
+}
+
+}  // namespace polydem

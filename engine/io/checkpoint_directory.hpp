@@ -1,0 +1,53 @@
+#pragma once
+// A run's checkpoints, in OUT/checkpoint/: step_<step, 12 digits>.ckpt, each written whole
+// under a temporary name, fsynced and renamed, the newest two kept. Loading takes the newest
+// file that is whole (size and checksum, checkpoint_format.hpp) and falls back to the one
+// before, saying why. A payload is the case's resolved commands, then Simulation::save_state.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "case/case_script.hpp"
+#include "sim/simulation.hpp"
+
+namespace polydem {
+
+struct CheckpointFile {
+  std::string path;
+  std::int64_t step;
+};
+
+class CheckpointDirectory {
+ public:
+  explicit CheckpointDirectory(const std::string& out_dir) : dir_(out_dir + "/checkpoint") {}
+  const std::string& path() const { return dir_; }
+  // Writes a checkpoint of `sim`, which runs `script`, and removes all but the newest two.
+  // Returns the new file's path; throws std::runtime_error when it cannot be written.
+  std::string write(const Simulation& sim, const CaseScript& script) const;
+  std::vector<CheckpointFile> list() const;  // newest (highest step) first
+  // Removes every checkpoint: a run that starts over into this directory makes them stale.
+  std::size_t clear() const;
+
+ private:
+  std::string dir_;
+};
+
+// A checkpoint read back whole, not yet applied.
+struct LoadedCheckpoint {
+  std::string path;
+  std::int64_t step = 0;
+  std::string payload;
+};
+
+// The newest checkpoint that is whole; each damaged one is reported to `warn` and skipped.
+// Throws StateError when there is none to use (the message lists what was tried).
+LoadedCheckpoint load_newest_checkpoint(const CheckpointDirectory& dir, const std::function<void(const std::string&)>& warn);
+
+// Checks that `script` is the checkpoint's case (throws StateError naming the first line that
+// differs), then resumes `sim` with it: see Simulation::resume.
+void resume_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint, RunMonitor* monitor);
+
+// The payload for `sim` running `script` (what write() seals), for tests.
+std::string checkpoint_payload(const Simulation& sim, const CaseScript& script);
+
+}  // namespace polydem
