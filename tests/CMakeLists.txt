@@ -8,14 +8,21 @@ add_executable(polydem_tests
   core/test_shape_library.cpp
   core/test_shape_library_cgal.cpp
   core/test_contact_table.cpp
+  core/test_state_stream.cpp
+  core/test_world_state.cpp
   core/test_registry.cpp
   sched/test_thread_pool.cpp
   case/test_case_reader.cpp
+  case/test_case_fingerprint.cpp
   sim/test_determinism.cpp
   sim/test_settle.cpp
+  sim/test_resume.cpp
   io/test_run_report.cpp
+  io/test_checkpoint_format.cpp
+  io/test_csv_series.cpp
   geom/test_polygon_distance.cpp
   app/test_cli.cpp
+  app/test_resume_cli.cpp
   cases/test_heptagons_in_box.cpp
   plugins/broadphase/brute_force/test_brute_force.cpp
   plugins/broadphase/test_broadphase_twins.cpp

@@ -19,11 +19,11 @@ struct CaseRun {
   World& world() { return sim->world(); }
 };
 
-// Reads `text` as a case file named `name`, builds the engine with `threads` threads and
-// executes every command (so a text ending in `run N` has run). Observers write to `out_dir`.
-inline std::unique_ptr<CaseRun> run_case(const std::string& text, unsigned threads = 1,
-                                         const std::string& out_dir = ".", const Variables& vars = {},
-                                         const std::string& name = "test.case") {
+// Reads `text` as a case file named `name` and builds the engine with `threads` threads,
+// without executing anything. Observers write to `out_dir`.
+inline std::unique_ptr<CaseRun> prepare_case(const std::string& text, unsigned threads = 1,
+                                             const std::string& out_dir = ".", const Variables& vars = {},
+                                             const std::string& name = "test.case") {
   auto run = std::make_unique<CaseRun>();
   register_builtin_plugins(run->registry);
   run->script = read_case_text(text, name, vars, run->registry);
@@ -33,6 +33,14 @@ inline std::unique_ptr<CaseRun> run_case(const std::string& text, unsigned threa
   run->sim->warn = [](const std::string&) {};
   run->sim->inform = [](const std::string&) {};
   run->world().output_dir = out_dir;
+  return run;
+}
+
+// The same, then executes every command (so a text ending in `run N` has run).
+inline std::unique_ptr<CaseRun> run_case(const std::string& text, unsigned threads = 1,
+                                         const std::string& out_dir = ".", const Variables& vars = {},
+                                         const std::string& name = "test.case") {
+  auto run = prepare_case(text, threads, out_dir, vars, name);
   run->sim->execute(run->script, nullptr);
   return run;
 }
