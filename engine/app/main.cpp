@@ -147,7 +147,7 @@ std::string resume_command(int argc, char** argv) {
   std::string line;
   bool has_resume = false;
   for (int k = 0; k < argc; ++k) {
-    const std::string a = k == 0 ? "polydem" : argv[k];
+    const std::string a = argv[k];
     has_resume = has_resume || a == "--resume";
     const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=,:+@") == std::string::npos;
     std::string quoted = "'";

@@ -48,6 +48,8 @@ TEST(Cli, HelpAndVersion) {
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("polydem run CASE"), std::string::npos);
   EXPECT_NE(r.output.find("--threads"), std::string::npos);
+  EXPECT_NE(r.output.find("--checkpoint-every N"), std::string::npos);
+  EXPECT_NE(r.output.find("--resume"), std::string::npos);
   EXPECT_EQ(polydem("--version").status, 0);
   EXPECT_EQ(polydem("").status, 2);
   r = polydem("frobnicate");
