@@ -7,9 +7,12 @@ add_library(polydem_engine SHARED
   core/contact_table.cpp
   core/shape_library.cpp
   core/posed_corners.cpp
+  core/state_stream.cpp
+  core/world_state.cpp
   sched/thread_pool.cpp
   case/case_error.cpp
   case/case_reader.cpp
+  case/case_fingerprint.cpp
   geom/bounding_box.cpp
   geom/disc_contacts.cpp
   geom/polygon_distance.cpp
@@ -17,10 +20,13 @@ add_library(polydem_engine SHARED
   geom/polygon_overlap.cpp
   sim/simulation.cpp
   sim/stage_table.cpp
+  sim/simulation_state.cpp
   io/atomic_file.cpp
   io/run_report.cpp
   io/csv_series.cpp
   io/json_text.cpp
+  io/checkpoint_format.cpp
+  io/checkpoint_directory.cpp
   export/model_export.cpp
 )
 target_include_directories(polydem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})

@@ -77,7 +77,9 @@ TEST(ModelExport, PouredParticlesMatchTheRunThatPoursThem) {
     EXPECT_NEAR(b.position[i].x(), model[k].x + model[k].vx * flight, 1e-12) << "particle " << k;
     EXPECT_NEAR(b.position[i].y(), model[k].y + model[k].vy * flight, 1e-12) << "particle " << k;
     EXPECT_DOUBLE_EQ(b.mass[i], model[k].mass);
-    if (k > 0) EXPECT_GE(model[k].step, model[k - 1].step);
+    if (k > 0) {
+      EXPECT_GE(model[k].step, model[k - 1].step);
+    }
   }
   // Particle k is due at k / 37 s: the first before the run, the next ones at their step.
   EXPECT_EQ(model[0].step, 0);

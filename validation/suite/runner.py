@@ -9,7 +9,7 @@ import sys
 import time
 
 from .common import ALL_CODES, RunFailed, load, polydem_binary, run_logged
-from .polydem_side import run_polydem
+from .polydem_side import convert, run_polydem
 
 
 def export_model(case, variables, directory, sample_every=0):
@@ -21,6 +21,10 @@ def export_model(case, variables, directory, sample_every=0):
     return json.loads((directory / "model" / "model.json").read_text())
 
 
+# Set by `validation/run --analyse-only`: convert and measure the runs already on disk again
+# (after a fix in a reader or a metric) instead of running them.
+ANALYSE_ONLY = False
+
 # Codes run through another code's translator with options: LAMMPS with real polygons.
 VARIANTS = {"lammps_body": ("lammps", {"polygons": "body"})}
 
@@ -28,10 +32,15 @@ VARIANTS = {"lammps_body": ("lammps", {"polygons": "body"})}
 def run_code(code, case, variables, model, directory, processes):
     """One code's run; returns its wall seconds (start-up and output included, as a user sees)."""
     where = pathlib.Path(directory) / code
+    base, options = VARIANTS.get(code, (code, {}))
+    if ANALYSE_ONLY:
+        if not where.exists():
+            raise RunFailed(f"--analyse-only: no earlier run in {where}")
+        convert(where) if code == "polydem" else load(base).read_results(where)
+        return float("nan")
     shutil.rmtree(where, ignore_errors=True)  # nothing of an earlier run may be read as this one's
     if code == "polydem":
         return run_polydem(case, variables, where, threads=processes)
-    base, options = VARIANTS.get(code, (code, {}))
     translator = load(base)
     where.mkdir(parents=True, exist_ok=True)
     argv = translator.write_deck(model, where, processes, **options)
@@ -46,7 +55,10 @@ def run_everywhere(case, variables, directory, codes=ALL_CODES, processes=1, sam
     one code's failure. `export_case`, if given, is what the peers get (polydem runs `case`)."""
     directory = pathlib.Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    model = export_model(export_case or case, variables, directory, sample_every)
+    if ANALYSE_ONLY:
+        model = json.loads((directory / "model" / "model.json").read_text())
+    else:
+        model = export_model(export_case or case, variables, directory, sample_every)
     results = {}
 
     def one(code):

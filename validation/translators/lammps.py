@@ -552,7 +552,8 @@ def read_results(directory: pathlib.Path) -> None:
         elif not body and (dd / "floor.dump").exists():
             for _, cols, rows in _read_dump(dd / "floor.dump"):
                 for r in rows:
-                    flag, fx, fy, cx = float(r[1]), float(r[2]), float(r[3]), float(r[5])
+                    # Columns: i_pid, contacts[1] flag, [2] fx, [3] fy, [5] contact x, [6] y.
+                    flag, fx, fy, cx = float(r[1]), float(r[2]), float(r[3]), float(r[4])
                     if flag == 0.0:
                         continue           # not touching the floor at the last step
                     # force on the particle along the floor normal = what the floor

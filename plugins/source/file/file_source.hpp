@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/stages.hpp"
+#include "core/state_stream.hpp"
 
 namespace polydem {
 
@@ -19,6 +20,9 @@ class FileSource final : public Source {
  public:
   explicit FileSource(const FileSourceParameters& p) : p_(p) {}
   void insert(World& world) override;
+  // Whether it has placed its particles: a resumed run must not place them again.
+  void save_state(StateWriter& out) const override { out.put(done_); }
+  void load_state(StateReader& in, const World&) override { in.get(done_); }
 
  private:
   FileSourceParameters p_;

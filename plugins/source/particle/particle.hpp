@@ -24,6 +24,9 @@ class SingleParticle final : public Source {
   explicit SingleParticle(const ParticleParameters& p) : p_(p) {}
   void insert(World& world) override;
   long long expected_particles() const override { return 1; }
+  // Whether it has placed its particles: a resumed run must not place them again.
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   ParticleParameters p_;

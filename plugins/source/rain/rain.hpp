@@ -24,6 +24,8 @@ class Rain final : public Source {
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
   long long expected_particles() const override { return p_.count; }
+  void save_state(StateWriter& out) const override;
+  void load_state(StateReader& in, const World& world) override;
 
  private:
   RainParameters p_;

@@ -37,9 +37,9 @@ TEST(FileSource, LoadsEveryColumnExactly) {
   EXPECT_EQ(b.velocity[0], Vec2(1.5, -0.25));
   EXPECT_EQ(b.omega[0], 3);
   EXPECT_EQ(b.position[1].x(), 0.30000000000000004);
-  EXPECT_NEAR(b.mass[0], 1000 * M_PI * 0.004 * 0.004, 1e-17);
-  EXPECT_NEAR(b.mass[1], 2000 * M_PI * 0.005 * 0.005, 1e-17);
-  EXPECT_NEAR(b.inertia[1], 0.5 * b.mass[1] * 0.005 * 0.005, 1e-20);
+  EXPECT_DOUBLE_EQ(b.mass[0], 1000 * M_PI * 0.004 * 0.004);
+  EXPECT_DOUBLE_EQ(b.mass[1], 2000 * M_PI * 0.005 * 0.005);
+  EXPECT_DOUBLE_EQ(b.inertia[1], 0.5 * b.mass[1] * 0.005 * 0.005);
 }
 
 TEST(FileSource, SaysWhatIsWrongAndWhere) {
