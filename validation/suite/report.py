@@ -13,8 +13,10 @@ def fmt(v):
 
 
 def write(out, summary):
+    runs_date = f" (runs of {summary['date_of_runs']}, analysed again)" if summary.get("date_of_runs") else ""
     lines = [f"# Validation suite `{summary['suite']}`", "",
-             f"- date: {summary['date']}; machine: {summary['machine']['cores']} cores, {summary['machine']['cpu']}",
+             f"- date: {summary['date']}{runs_date}; machine: {summary['machine']['cores']} cores, "
+             f"{summary['machine']['cpu']}",
              f"- command: `{summary['command']}`; wall time {summary['wall_seconds']:.0f} s",
              f"- codes: {', '.join(summary['codes'])}; processes per run: {summary['processes']}",
              f"- **{'all results pass' if summary['passed'] else 'some results fail'}** "
