@@ -80,6 +80,7 @@ std::vector<const PluginInfo*> Registry::of_kind(StageKind kind) const {
 }
 
 void Registry::load_library(const std::string& path) {
+  if (!refuse_loading_.empty()) throw RegistryError(refuse_loading_);
   struct stat st;
   if (stat(path.c_str(), &st) != 0) throw RegistryError("plugin library '" + path + "' does not exist");
   // Libraries stay loaded for the life of the process: their factories and vtables are used

@@ -42,6 +42,11 @@ class Registry {
   // missing, lacks the entry point or was built for another ABI version.
   void load_library(const std::string& path);
 
+  // Makes every later load_library throw RegistryError(reason) without touching the file. For
+  // readers of untrusted case text (the fuzzer): `plugin load PATH` would otherwise dlopen, and
+  // so run the constructors of, any shared library the text happens to name.
+  void refuse_loading(std::string reason) { refuse_loading_ = std::move(reason); }
+
   // Warnings raised so far (overridden built-ins); the caller prints them.
   std::vector<std::string> take_warnings() { return std::move(warnings_); }
 
@@ -49,6 +54,7 @@ class Registry {
   std::vector<PluginInfo> plugins_;
   std::vector<std::string> warnings_;
   std::string loading_;  // the library being loaded, "" for built-ins
+  std::string refuse_loading_;  // "" while loading is allowed
 };
 
 // Hands a built stage over as the kind its registration claims, or says which plugin lied.
