@@ -178,6 +178,15 @@ TEST(Registry, RefusesWrongAbi) {
   EXPECT_EQ(r.find(StageKind::Output, "center_of_mass"), nullptr);  // nothing registered
 }
 
+// The fuzzer's guard: with loading refused, even a good library is not opened.
+TEST(Registry, RefuseLoadingRefusesEvenAGoodLibrary) {
+  Registry r;
+  r.refuse_loading("no loading here");
+  const std::string what = registry_error([&] { r.load_library(POLYDEM_EXAMPLE_PLUGIN); });
+  EXPECT_EQ(what, "no loading here");
+  EXPECT_EQ(r.find(StageKind::Output, "center_of_mass"), nullptr);
+}
+
 TEST(Registry, RefusesMissingFile) {
   Registry r;
   const std::string path = "/nonexistent/libnothing.so";
