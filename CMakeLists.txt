@@ -1,4 +1,6 @@
-cmake_minimum_required(VERSION 3.18)
+# 3.22 for gtest_discover_tests(TEST_FILTER) (tests/CMakeLists.txt); Debian 12 has 3.25, which
+# CMakePresets.json needs.
+cmake_minimum_required(VERSION 3.22)
 project(polydem VERSION 0.1.0 LANGUAGES CXX)
 
 # Release unless told otherwise: the engine is useless when built without optimisation.
@@ -23,6 +25,7 @@ find_package(Threads REQUIRED)
 # Bit-identical results for any thread count also need the compiler not to fuse a*b+c
 # differently in different inlining contexts (ARCHITECTURE.md section 3).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+include(cmake/sanitizers.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(plugins)

@@ -42,7 +42,17 @@ target_compile_definitions(polydem_tests PRIVATE
   POLYDEM_EXAMPLE_PLUGIN="$<TARGET_FILE:polydem_center_of_mass>"
   POLYDEM_WRONG_ABI_PLUGIN="$<TARGET_FILE:polydem_center_of_mass_wrong_abi>")
 add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_mass_wrong_abi)
-gtest_discover_tests(polydem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The tests that run more than one thread (the pool itself, the 1/2/4-thread determinism checks,
+# the twins and cases run on a pool, the program run with --threads 2) carry the label
+# `threads`: the tsan preset runs just those (ctest -L threads). Two discoveries of one program,
+# split by the same gtest filter, so every test is in exactly one of them.
+set(polydem_threaded_tests "*ThreadPool*:Determinism.*:HeptagonsInBox.*:PointSource.SameSeedSamePour:\
+BruteForce.FindsExactlyTheOverlappingBoxes:SweepAndPrune.*:CellList.*:Cli.RunWritesSummaryAndFinalCsv:\
+Cli.BenchPrintsItsJson")
+gtest_discover_tests(polydem_tests TEST_FILTER "${polydem_threaded_tests}"
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS threads)
+gtest_discover_tests(polydem_tests TEST_FILTER "-${polydem_threaded_tests}"
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The README's default case end to end: pour, settle, weight on the floor, ParaView series, the
 # paper's figures. About two minutes; label `heap` (ctest -L heap runs it alone).
