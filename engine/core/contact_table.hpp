@@ -56,8 +56,10 @@ class ContactTable {
     std::int32_t sign;
   };
   void index_bodies(std::size_t body_count);
-  const BodyContact* body_begin(std::size_t body) const { return &by_body_[offsets_[body]]; }
-  const BodyContact* body_end(std::size_t body) const { return &by_body_[offsets_[body + 1]]; }
+  // Pointer arithmetic on data(), not &v[k]: the last body's end is one past the last element,
+  // and with no contacts at all the vector is empty, where v[k] is undefined (UBSan found both).
+  const BodyContact* body_begin(std::size_t body) const { return by_body_.data() + offsets_[body]; }
+  const BodyContact* body_end(std::size_t body) const { return by_body_.data() + offsets_[body + 1]; }
 
  private:
   std::vector<Contact> records_, spare_;
