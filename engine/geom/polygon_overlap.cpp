@@ -1,5 +1,6 @@
 #include "polygon_overlap.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace polydem {
@@ -44,7 +45,14 @@ void clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygon& ou
     }
     std::swap(in, next);
   }
-  if (in != &out) out = *in;
+  // Only the corners in use: the rest of the arrays was never written, and copying an unset
+  // bool is undefined behaviour (UBSan: "not a valid value for type 'bool'").
+  if (in != &out) {
+    out.count = in->count;
+    std::copy_n(in->corners, in->count, out.corners);
+    std::copy_n(in->kind, in->count, out.kind);
+    std::copy_n(in->edge_on_a, in->count, out.edge_on_a);
+  }
 }
 
 namespace {
