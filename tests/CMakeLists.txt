@@ -60,3 +60,4 @@ add_test(NAME HeapSmall.PourSettleFiguresAndParaView
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_heap_small_figures.py
                  $<TARGET_FILE:polydem> ${CMAKE_SOURCE_DIR})
 set_tests_properties(HeapSmall.PourSettleFiguresAndParaView PROPERTIES TIMEOUT 1200 LABELS heap)
+add_subdirectory(fuzz)
