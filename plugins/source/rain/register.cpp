@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "core/registry.hpp"
 #include "rain.hpp"
 
@@ -27,7 +29,12 @@ void register_rain(Registry& registry) {
     r.mix = particle_mix_from(p);
     const double fit = (r.xhi - r.xlo) / (2 * r.mix.largest_radius());
     if (fit < 1) throw ParamError("xhi", "the band is narrower than the largest particle");
-    r.per_layer = p.has("per_layer") ? p.integer("per_layer") : std::max(1LL, static_cast<long long>(fit / 4));
+    // A quarter of what fits, capped at `count` while still a double: a wide band of tiny
+    // particles fits more than a long long holds (casting that is undefined behaviour), and a
+    // layer of more than `count` particles is the same as a layer of `count`.
+    r.per_layer = p.has("per_layer")
+                      ? p.integer("per_layer")
+                      : static_cast<long long>(std::clamp(fit / 4, 1.0, static_cast<double>(r.count)));
     r.period = p.real("period");
     r.start = p.real("start");
     r.vy = p.real("vy");
