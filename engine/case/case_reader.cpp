@@ -24,6 +24,10 @@ bool valid_variable_name(const std::string& name) {
   return true;
 }
 
+// The most one line may hold once its variables are substituted: far beyond any real case (a
+// list of 255 radii is a few kilobytes), far below what would exhaust memory.
+constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
+
 const char* const kCommandList =
     "variable, timestep, gravity, plugin, run, broadphase, narrowphase, force, integrator, source, "
     "boundary, probe, output";
@@ -74,9 +78,18 @@ class Reader {
   }
 
   // Replaces every ${name} in the word. Command-line values win over `variable` lines.
-  void substitute(Word& w) const {
+  // `budget` is what the line may still grow to: without it a few hundred bytes of variables,
+  // each the last one repeated eight times, ask for gigabytes (the fuzz target's out-of-memory,
+  // tests/case/test_case_reader_fuzz_findings.cpp).
+  void substitute(Word& w, std::size_t& budget) const {
     std::string out;
     std::size_t k = 0;
+    auto grow = [&](std::size_t bytes) {
+      if (bytes > budget)
+        fail(&w, "line " + std::to_string(line_no_) + " is longer than " + std::to_string(kMaxLineBytes) +
+                     " bytes once its variables are substituted");
+      budget -= bytes;
+    };
     while (k < w.text.size()) {
       if (w.text[k] == '$' && k + 1 < w.text.size() && w.text[k + 1] == '{') {
         const std::size_t close = w.text.find('}', k + 2);
@@ -84,9 +97,13 @@ class Reader {
         const std::string name = w.text.substr(k + 2, close - k - 2);
         auto cli = cli_.find(name);
         auto file = script_.variables.find(name);
-        if (cli != cli_.end()) out += cli->second;
-        else if (file != script_.variables.end()) out += file->second;
-        else {
+        const std::string* value = cli != cli_.end()                   ? &cli->second
+                                   : file != script_.variables.end() ? &file->second
+                                                                     : nullptr;
+        if (value) {
+          grow(value->size());
+          out += *value;
+        } else {
           std::string known;
           for (const auto& [n, v] : script_.variables) known += (known.empty() ? "" : ", ") + n;
           for (const auto& [n, v] : cli_)
@@ -96,10 +113,11 @@ class Reader {
         }
         k = close + 1;
       } else {
+        grow(1);
         out += w.text[k++];
       }
     }
-    w.text = out;
+    w.text = std::move(out);
   }
 
   void expect_count(const std::vector<Word>& w, std::size_t n, const std::string& usage) const {
@@ -119,8 +137,9 @@ class Reader {
     std::vector<Word> words = split();
     if (words.empty()) return;
     // The variable's name is not substituted (so 'variable seed 7' can follow -var seed 3).
+    std::size_t budget = kMaxLineBytes;
     for (std::size_t k = 0; k < words.size(); ++k)
-      if (!(k == 1 && words[0].text == "variable")) substitute(words[k]);
+      if (!(k == 1 && words[0].text == "variable")) substitute(words[k], budget);
     const std::string& cmd = words[0].text;
 
     if (cmd == "variable") {

@@ -9,6 +9,9 @@
 //   plugin load PATH             run N [until settled [tolerance R] [hold T]]
 //   broadphase|narrowphase|force|integrator NAME [key value]...   (one of each; a new line replaces)
 //   source|boundary|probe|output NAME [key value]...              (any number)
+//
+// A line may hold at most 1 MiB once its variables are substituted (more is a CaseError), so
+// variables that repeat each other cannot make a small file ask for gigabytes.
 #include <map>
 #include <string>
 
