@@ -11,6 +11,7 @@ add_executable(polydem_tests
   core/test_registry.cpp
   sched/test_thread_pool.cpp
   case/test_case_reader.cpp
+  case/test_case_reader_fuzz_findings.cpp
   sim/test_determinism.cpp
   sim/test_settle.cpp
   io/test_run_report.cpp
