@@ -50,10 +50,17 @@ add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_
 set(polydem_threaded_tests "*ThreadPool*:Determinism.*:HeptagonsInBox.*:PointSource.SameSeedSamePour:\
 BruteForce.FindsExactlyTheOverlappingBoxes:SweepAndPrune.*:CellList.*:Cli.RunWritesSummaryAndFinalCsv:\
 Cli.BenchPrintsItsJson")
+# Sanitizers slow the engine down (ASan about 3x, TSan 5 to 15x), and the 1/2/4-thread runs are
+# the longest tests, so their limit grows with the build rather than failing as timeouts.
+if(POLYDEM_SANITIZE)
+  set(polydem_test_timeout 1800)
+else()
+  set(polydem_test_timeout 300)
+endif()
 gtest_discover_tests(polydem_tests TEST_FILTER "${polydem_threaded_tests}"
-                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS threads)
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout} LABELS threads)
 gtest_discover_tests(polydem_tests TEST_FILTER "-${polydem_threaded_tests}"
-                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout})
 
 # The README's default case end to end: pour, settle, weight on the floor, ParaView series, the
 # paper's figures. About two minutes; label `heap` (ctest -L heap runs it alone).
