@@ -14,6 +14,7 @@ add_executable(polydem_tests
   sched/test_thread_pool.cpp
   case/test_case_reader.cpp
   case/test_case_fingerprint.cpp
+  case/test_case_reader_fuzz_findings.cpp
   sim/test_determinism.cpp
   sim/test_settle.cpp
   sim/test_resume.cpp
@@ -50,7 +51,24 @@ target_compile_definitions(polydem_tests PRIVATE
   POLYDEM_EXAMPLE_PLUGIN="$<TARGET_FILE:polydem_center_of_mass>"
   POLYDEM_WRONG_ABI_PLUGIN="$<TARGET_FILE:polydem_center_of_mass_wrong_abi>")
 add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_mass_wrong_abi)
-gtest_discover_tests(polydem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The tests that run more than one thread (the pool itself, the 1/2/4-thread determinism checks,
+# the twins and cases run on a pool, the program run with --threads 2) carry the label
+# `threads`: the tsan preset runs just those (ctest -L threads). Two discoveries of one program,
+# split by the same gtest filter, so every test is in exactly one of them.
+set(polydem_threaded_tests "*ThreadPool*:Determinism.*:HeptagonsInBox.*:PointSource.SameSeedSamePour:\
+BruteForce.FindsExactlyTheOverlappingBoxes:SweepAndPrune.*:CellList.*:Cli.RunWritesSummaryAndFinalCsv:\
+Cli.BenchPrintsItsJson")
+# Sanitizers slow the engine down (ASan about 3x, TSan 5 to 15x), and the 1/2/4-thread runs are
+# the longest tests, so their limit grows with the build rather than failing as timeouts.
+if(POLYDEM_SANITIZE)
+  set(polydem_test_timeout 1800)
+else()
+  set(polydem_test_timeout 300)
+endif()
+gtest_discover_tests(polydem_tests TEST_FILTER "${polydem_threaded_tests}"
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout} LABELS threads)
+gtest_discover_tests(polydem_tests TEST_FILTER "-${polydem_threaded_tests}"
+                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout})
 
 # The README's default case end to end: pour, settle, weight on the floor, ParaView series, the
 # paper's figures. About two minutes; label `heap` (ctest -L heap runs it alone).
@@ -70,3 +88,4 @@ add_test(NAME Validation.HeapDiscsTiny
                  --out ${CMAKE_BINARY_DIR}/validation/heap_discs_tiny)
 set_tests_properties(Validation.Elementary Validation.HeapDiscsTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
+add_subdirectory(fuzz)
