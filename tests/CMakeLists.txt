@@ -17,6 +17,7 @@ add_executable(polydem_tests
   case/test_case_reader_fuzz_findings.cpp
   sim/test_determinism.cpp
   sim/test_settle.cpp
+  sim/test_blow_up.cpp
   sim/test_resume.cpp
   io/test_run_report.cpp
   io/test_checkpoint_format.cpp

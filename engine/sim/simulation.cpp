@@ -290,6 +290,61 @@ void Simulation::check_state() const {
                           fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
                           " s) or particles were created deeply overlapping; lower 'timestep'.");
   }
+  check_overlaps();
+  check_domain();
+}
+
+void Simulation::check_domain() const {
+  // A particle far outside everything the walls enclose has left the system: shot out by a
+  // blow-up, or falling for ever past a floor's end. The run would go on, silently wrong (and
+  // ever slower, as boxes grow), so it stops. "Far": ten times the walls' extent beyond them.
+  const ParticleStore& b = world_.bodies;
+  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!b.fixed(i)) continue;
+    lo = lo.cwiseMin(b.position[i] - Vec2(b.radius[i], b.radius[i]));
+    hi = hi.cwiseMax(b.position[i] + Vec2(b.radius[i], b.radius[i]));
+  }
+  if (!(hi.x() >= lo.x())) return;  // no walls: no domain to leave
+  const double margin = 10 * std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.fixed(i)) continue;
+    const Vec2& x = b.position[i];
+    if (x.x() > lo.x() - margin && x.x() < hi.x() + margin && x.y() > lo.y() - margin && x.y() < hi.y() + margin)
+      continue;
+    throw SimulationError("particle " + std::to_string(b.id[i]) + " left the domain: at step " +
+                          std::to_string(world_.step) + " (t = " + fmt(world_.time) + " s) it is at (" +
+                          fmt(x.x()) + ", " + fmt(x.y()) + "), more than ten times the walls' extent away from them. "
+                          "If it fell past a floor's end, add 'boundary drain below Y'; if it was shot out, the "
+                          "time step is too large for the contacts (stable estimate " +
+                          fmt(force_ ? force_->stable_timestep(world_) : 0.0) + " s).");
+  }
+}
+
+void Simulation::check_overlaps() const {
+  // A contact law holds for overlaps small against the particles; far beyond, the run is no
+  // longer the physics it claims (particles tunnel, pass through walls). The smaller particle's
+  // whole radius in depth (disc contacts), or half its area (polygon pairs, whose overlap the
+  // area laws measure), is past any load a contact law models: stop and say so. (Half a radius
+  // still occurs in deliberately soft test gases, so the line is drawn further out.)
+  const ParticleStore& b = world_.bodies;
+  for (const Contact& c : world_.contacts.records()) {
+    if (!c.touching) continue;
+    const bool i_mobile = !b.fixed(c.i), j_mobile = !b.fixed(c.j);
+    const std::uint32_t small = !i_mobile ? c.j : !j_mobile ? c.i : (b.radius[c.i] < b.radius[c.j] ? c.i : c.j);
+    const double radius = b.radius[small], area = world_.shapes[b.shape[small]].area;
+    const double depth = -c.distance;
+    std::string what;
+    if (depth > radius) what = "overlap by " + fmt(depth) + " m, " + fmt(100 * depth / radius) + "% of the smaller radius";
+    else if (c.old_area > 0.5 * area) what = "overlap by " + fmt(100 * c.old_area / area) + "% of the smaller one's area";
+    if (what.empty()) continue;
+    auto name = [&](std::uint32_t k) { return (b.fixed(k) ? "wall " : "particle ") + std::to_string(b.id[k]); };
+    throw SimulationError("the run blew up: at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) +
+                          " s) " + name(c.i) + " and " + name(c.j) + " " + what +
+                          ". The contacts are far too soft for the load, or the time step too large for them "
+                          "(stable estimate " + fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
+                          " s): raise the stiffness or lower 'timestep'.");
+  }
 }
 
 void Simulation::finish() {

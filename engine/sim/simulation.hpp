@@ -120,6 +120,8 @@ class Simulation {
   void step();
   void sum_forces();
   void check_state() const;
+  void check_overlaps() const;
+  void check_domain() const;
   void check_timestep();
 
   const Registry& registry_;
