@@ -8,25 +8,14 @@
 #include <sstream>
 
 #include "support/case_run.hpp"
+#include "support/shell.hpp"
 
 namespace polydem {
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-// Runs a shell command line (backgrounding and signals allowed); both streams, and the status.
-Result shell(const std::string& line) {
-  FILE* pipe = popen(("{ " + line + "; } 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
-}
+using Result = test::ShellResult;
+using test::shell;
+using test::slurp;
 
 Result polydem(const std::string& args) { return shell(std::string(POLYDEM_BINARY) + " " + args); }
 
@@ -34,13 +23,6 @@ std::string write_case(const std::string& dir, const std::string& text) {
   const std::string path = dir + "/c.case";
   std::ofstream(path) << text;
   return path;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(Cli, HelpAndVersion) {

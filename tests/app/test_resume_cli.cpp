@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "support/case_run.hpp"
+#include "support/shell.hpp"
 
 namespace polydem {
 namespace {
@@ -45,27 +46,9 @@ run 4000
 run ${steps} until settled tolerance 1e-6 hold 0.02
 )";
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result shell(const std::string& line) {
-  FILE* pipe = popen(("{ " + line + "; } 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int raw = pclose(pipe);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = test::ShellResult;
+using test::shell;
+using test::slurp;
 
 // A run's case file and output directory, in a fresh temporary directory.
 struct RunDir {

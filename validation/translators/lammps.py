@@ -234,17 +234,12 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     add("thermo 0")
 
     # insertion schedule: one run segment up to each distinct insertion step
-    by_step: dict[int, list[dict]] = {}
-    for p in parts:
-        by_step.setdefault(int(p["step"]), []).append(p)
     now = 0
-    for s in sorted(by_step):
-        if s > steps:
-            break
-        if s > now:
-            add(f"run {s - now}")
-            now = s
-        for p in by_step[s]:
+    for s, run, group in _insertion_schedule(parts, steps):
+        if run:
+            add(f"run {run}")
+        now = s
+        for p in group:
             add(f"create_atoms 2 single {_num(p['x'])} {_num(p['y'])} 0 units box")
             add(f"set type 2 diameter {_num(2 * p['radius'])}")
             add(f"set type 2 mass {_num(p['mass'])}")
@@ -271,6 +266,20 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     (directory / _DUMP / "meta.txt").write_text(repr(meta))
 
     return _argv(processes)
+
+
+def _insertion_schedule(parts: list[dict], steps: int):
+    """(step, steps to run before it, particles) for each distinct insertion step up to `steps`,
+    in order: the deck runs up to the step, then creates its particles."""
+    by_step: dict[int, list[dict]] = {}
+    for p in parts:
+        by_step.setdefault(int(p["step"]), []).append(p)
+    now = 0
+    for s in sorted(by_step):
+        if s > steps:
+            break
+        yield s, s - now, by_step[s]
+        now = s
 
 
 def _argv(processes: int) -> list[str]:
@@ -438,17 +447,12 @@ def _write_body_deck(model: dict, directory: pathlib.Path, processes: int) -> li
         add(f"dump_modify traj format float {_FMT}")
     add("thermo 0")
 
-    by_step: dict[int, list[dict]] = {}
-    for p in parts:
-        by_step.setdefault(int(p["step"]), []).append(p)
     now = 0
-    for s in sorted(by_step):
-        if s > steps:
-            break
-        if s > now:
-            add(f"run {s - now}")
-            now = s
-        _body_data(by_step[s], dom, dd / f"insert_{s}.data")
+    for s, run, group in _insertion_schedule(parts, steps):
+        if run:
+            add(f"run {run}")
+        now = s
+        _body_data(group, dom, dd / f"insert_{s}.data")
         add(f"read_data {_DUMP}/insert_{s}.data add merge")
     if steps > now:
         add(f"run {steps - now}")
