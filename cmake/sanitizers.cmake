@@ -38,4 +38,8 @@ if(polydem_sanitize_flags)
   # the frames a report names. -O1 comes after the build type's flags, so it wins.
   add_compile_options(${polydem_sanitize_flags} -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
   add_link_options(${polydem_link_flags})
+  # Tests that compare against CGAL's exact kernel shrink their random samples under a sanitizer
+  # (tests/support/sanitizer_scale.hpp): CGAL's lazy exact arithmetic, built -O1 with its
+  # assertions on, costs ~75 ms a pair there, and 100,000 pairs would outlast CI.
+  add_compile_definitions(POLYDEM_SANITIZED=1)
 endif()

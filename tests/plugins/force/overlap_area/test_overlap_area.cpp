@@ -8,6 +8,7 @@
 #include "geom/polygon_overlap.hpp"
 #include "geom/shape_generator.hpp"
 #include "support/posed_polygon.hpp"
+#include "support/sanitizer_scale.hpp"
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
 
@@ -21,7 +22,8 @@ TEST(OverlapArea, ClippedAreaMatchesCgalExactArea) {
   Rng rng(99);
   int compared = 0;
   double worst = 0;
-  for (int k = 0; k < 100000; ++k) {
+  const int pairs = test::sanitizer_scaled(100000, 100);
+  for (int k = 0; k < pairs; ++k) {
     const int na = 3 + static_cast<int>(rng.uniform() * 10), nb = 3 + static_cast<int>(rng.uniform() * 10);
     const Posed a = place(roundish_polygon_corners(na, 1, rng.uniform(0.4, 1), 0.8, rng), Vec2(0, 0), 0);
     // Offsets from deep overlap to a graze, as in a dense packing.
@@ -44,13 +46,13 @@ TEST(OverlapArea, ClippedAreaMatchesCgalExactArea) {
     if (exact > 1e-4) ASSERT_NEAR(fast, exact, 1e-12 * exact) << "pair " << k;
     else ASSERT_NEAR(fast, exact, 1e-15) << "pair " << k;
   }
-  EXPECT_GT(compared, 30000);
+  EXPECT_GT(compared, 3 * pairs / 10);
   RecordProperty("worst_relative_area_error", std::to_string(worst));
 }
 
 TEST(OverlapArea, CornerKindsMatchCgal) {
   Rng rng(3);
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < test::sanitizer_scaled(2000, 4); ++k) {
     const Posed a = place(roundish_polygon_corners(7, 1, 1, 0.8, rng), Vec2(0, 0), 0);
     const Posed b = place(roundish_polygon_corners(7, 1, 1, 0.8, rng), Vec2(rng.uniform(0.5, 1.8), rng.uniform(-0.5, 0.5)), 1);
     OverlapPolygon fast, exact;
