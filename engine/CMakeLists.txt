@@ -4,6 +4,7 @@ add_library(polydem_engine SHARED
   core/params.cpp
   core/particle_store.cpp
   core/registry.cpp
+  core/stages.cpp
   core/contact_table.cpp
   core/shape_library.cpp
   core/posed_corners.cpp

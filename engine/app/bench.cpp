@@ -24,15 +24,30 @@
 #include "io/run_report.hpp"
 #include "sched/thread_pool.hpp"
 #include "sim/simulation.hpp"
+#include "sim/stage_table.hpp"
 
 namespace polydem {
 namespace {
 
+constexpr const char* kBenchUsage =
+    "usage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
+    " [--warmup W] [--repeat R] [--save DIR]\n";
+
 [[noreturn]] void bench_usage(const std::string& message) {
-  std::cerr << "polydem bench: " << message
-            << "\nusage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
-               " [--warmup W] [--repeat R] [--save DIR]\n";
+  std::cerr << "polydem bench: " << message << "\n" << kBenchUsage;
   std::exit(2);
+}
+
+void bench_help() {
+  std::cout << kBenchUsage
+            << "Times S steps of a settled, dense packing of N particles in a box (no pouring) after W warm-up\n"
+               "steps, R times, and prints JSON: particle_steps_per_second (median), the best, contacts, and\n"
+               "seconds per stage; the best repetition's stage table goes to stderr.\n"
+               "  --shape      heptagon (default), disc, or N-gon for 3 to 64 corners\n"
+               "  --particles  N, default 4500            --threads  T, default: every core\n"
+               "  --steps      S, default 1000            --warmup   W, default 10000\n"
+               "  --repeat     R, default 3               --save DIR writes the warmed-up disc packing and\n"
+               "                                          a case that times it (packing.csv, packing.case)\n";
 }
 
 long parse_count(const std::string& option, const std::string& value, long min, long max) {
@@ -106,6 +121,10 @@ int bench_command(int argc, char** argv) {
   unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
+    if (a == "--help" || a == "-h") {
+      bench_help();
+      return 0;
+    }
     auto value = [&]() -> std::string {
       if (k + 1 >= argc) bench_usage(a + " needs a value");
       return argv[++k];
@@ -183,6 +202,10 @@ int bench_command(int argc, char** argv) {
   out << "},\n  \"cores\": " << boost::thread::hardware_concurrency() << ",\n  \"cpu\": " << json_string(cpu_model())
       << "\n}\n";
   std::cout << out.str();
+  // The best repetition's stage table on stderr, as `polydem run` prints it: where the time
+  // went, and what the wake-ups and waits of the parallel passes cost.
+  std::cerr << "polydem bench: stage table of the best of " << repeat << " repetitions\n";
+  print_stage_table(std::cerr, best->stages, threads, best->wall);
   return 0;
 }
 

@@ -1,23 +1,66 @@
 #include "contact_table.hpp"
 
+#include <algorithm>
+
 namespace polydem {
 
-void ContactTable::update(const PairList& pairs) {
-  spare_.clear();
-  spare_.reserve(pairs.size());
-  std::size_t old = 0;
-  for (const Pair& p : pairs) {
-    while (old < records_.size() && Pair{records_[old].i, records_[old].j} < p) ++old;
-    if (old < records_.size() && records_[old].i == p.i && records_[old].j == p.j) {
-      spare_.push_back(records_[old++]);
+namespace {
+
+// Reserve with headroom: the pair count of a packing wanders up and down by a few, and an exact
+// reserve would reallocate (and page-fault ~1 MB of fresh memory) at every new maximum.
+template <class T>
+void reserve_with_headroom(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 4 + 64);
+}
+
+}  // namespace
+
+void ContactTable::structure_changed() {
+  keys_.resize(records_.size());
+  for (std::size_t k = 0; k < records_.size(); ++k) keys_[k] = {records_[k].i, records_[k].j};
+  indexed_bodies_ = static_cast<std::size_t>(-1);
+}
+
+void ContactTable::replace(std::vector<Contact> records) {
+  records_ = std::move(records);
+  structure_changed();
+}
+
+bool ContactTable::stage(const PairList& pairs) {
+  if (pairs == keys_) return false;  // same pairs in the same order: every record stays as it is
+  old_keys_.swap(keys_);
+  reserve_with_headroom(keys_, pairs.size());
+  keys_ = pairs;
+  // The old records go to spare_; records_ takes the buffer before them, whose objects are
+  // overwritten by carry_over (resize constructs only what that buffer lacks: no serial pass
+  // over a megabyte of records).
+  records_.swap(spare_);
+  reserve_with_headroom(records_, pairs.size());
+  records_.resize(pairs.size());
+  indexed_bodies_ = static_cast<std::size_t>(-1);
+  return true;
+}
+
+void ContactTable::carry_over(std::size_t begin, std::size_t end) {
+  if (begin >= end) return;
+  // Both key lists are sorted: find where the range starts among the old keys, then walk.
+  std::size_t old = static_cast<std::size_t>(
+      std::lower_bound(old_keys_.begin(), old_keys_.end(), keys_[begin]) - old_keys_.begin());
+  for (std::size_t k = begin; k < end; ++k) {
+    const Pair& p = keys_[k];
+    while (old < old_keys_.size() && old_keys_[old] < p) ++old;
+    if (old < old_keys_.size() && old_keys_[old] == p) {
+      records_[k] = spare_[old++];
     } else {
-      Contact c;
-      c.i = p.i;
-      c.j = p.j;
-      spare_.push_back(c);
+      records_[k] = Contact{};
+      records_[k].i = p.i;
+      records_[k].j = p.j;
     }
   }
-  records_.swap(spare_);
+}
+
+void ContactTable::update(const PairList& pairs) {
+  if (stage(pairs)) carry_over(0, pairs.size());
 }
 
 void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
@@ -31,22 +74,27 @@ void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
     ++out;
   }
   records_.resize(out);
+  structure_changed();
 }
 
 void ContactTable::index_bodies(std::size_t body_count) {
+  if (indexed_bodies_ == body_count) return;  // no pair came or went since the last index
+  indexed_bodies_ = body_count;
   offsets_.assign(body_count + 1, 0);
-  for (const Contact& c : records_) {
-    ++offsets_[c.i + 1];
-    ++offsets_[c.j + 1];
+  // From the keys, not the records: the engine builds the index while the records are being
+  // carried over (the same pass, another worker).
+  for (const Pair& p : keys_) {
+    ++offsets_[p.i + 1];
+    ++offsets_[p.j + 1];
   }
   for (std::size_t b = 0; b < body_count; ++b) offsets_[b + 1] += offsets_[b];
   by_body_.resize(offsets_[body_count]);
   // Filling in record order keeps each body's list in canonical order.
   std::vector<std::uint32_t>& fill = fill_;
   fill.assign(offsets_.begin(), offsets_.end() - 1);
-  for (std::uint32_t k = 0; k < records_.size(); ++k) {
-    by_body_[fill[records_[k].i]++] = {k, -1};
-    by_body_[fill[records_[k].j]++] = {k, +1};
+  for (std::uint32_t k = 0; k < keys_.size(); ++k) {
+    by_body_[fill[keys_[k].i]++] = {k, -1};
+    by_body_[fill[keys_[k].j]++] = {k, +1};
   }
 }
 

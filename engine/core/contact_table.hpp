@@ -38,8 +38,17 @@ struct Contact {
 class ContactTable {
  public:
   // Replaces the pair set by `sorted_pairs`: records of pairs that stay keep their history,
-  // new pairs start fresh, pairs that left are dropped. O(old + new).
+  // new pairs start fresh, pairs that left are dropped. O(old + new). A step whose pair set
+  // did not change only compares the keys, 8 bytes a pair.
   void update(const PairList& sorted_pairs);
+  // update() in two halves, so that the records can be carried over in parallel: stage()
+  // takes the new pair set and returns whether it differs; if so, records [0, size()) are
+  // undefined until carry_over has run on every part of that range (any split, any order).
+  bool stage(const PairList& sorted_pairs);
+  void carry_over(std::size_t begin, std::size_t end);
+
+  // Replaces every record (a checkpoint being restored); they must be in canonical order.
+  void replace(std::vector<Contact> records);
 
   // After bodies were removed: drops their records and renumbers the rest with the store's
   // old -> new map (monotone, so the order stays canonical).
@@ -55,6 +64,7 @@ class ContactTable {
     std::uint32_t contact;
     std::int32_t sign;
   };
+  // Needs only the pair set, so it may run while carry_over fills the records.
   void index_bodies(std::size_t body_count);
   // Pointer arithmetic on data(), not &v[k]: the last body's end is one past the last element,
   // and with no contacts at all the vector is empty, where v[k] is undefined (UBSan found both).
@@ -62,9 +72,15 @@ class ContactTable {
   const BodyContact* body_end(std::size_t body) const { return by_body_.data() + offsets_[body + 1]; }
 
  private:
+  void structure_changed();
+
   std::vector<Contact> records_, spare_;
+  PairList keys_;  // (i, j) of records_, in the same order: the cheap "did anything change?"
+  PairList old_keys_;  // keys of spare_ while a staged update is carried over
   std::vector<std::uint32_t> offsets_, fill_;
   std::vector<BodyContact> by_body_;
+  // The per-body index matches records_ for this many bodies; SIZE_MAX when it must be rebuilt.
+  std::size_t indexed_bodies_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace polydem

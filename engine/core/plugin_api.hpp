@@ -11,7 +11,7 @@
 namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 2;  // 2: Stage::save_state / load_state
+inline constexpr int kPluginAbiVersion = 3;  // 2: Stage::save_state / load_state; 3: ranged stages
 
 extern "C" {
 struct PluginLibrary {

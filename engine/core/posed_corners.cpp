@@ -2,29 +2,51 @@
 
 #include <cmath>
 
+#include "stages.hpp"
 #include "world.hpp"
 #include "../sched/task_system.hpp"
 
 namespace polydem {
 
-void PosedCorners::update(const World& world, TaskSystem& tasks) {
+std::uint64_t PosedCorners::prepare(const World& world) {
   const ParticleStore& b = world.bodies;
   if (laid_out_for_ != b.layout_version()) {
     offset_.assign(b.size() + 1, 0);
     for (std::size_t i = 0; i < b.size(); ++i)
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(world.shapes[b.shape[i]].vertices.size());
     corners_.resize(offset_.back());
+    boxes_.resize(b.size());
     laid_out_for_ = b.layout_version();
   }
-  tasks.parallel_for(b.size(), 512, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::vector<Vec2>& local = world.shapes[b.shape[i]].vertices;
-      if (local.empty()) continue;
-      const double c = std::cos(b.angle[i]), s = std::sin(b.angle[i]);
-      Vec2* out = corners_.data() + offset_[i];
-      for (std::size_t k = 0; k < local.size(); ++k) out[k] = b.position[i] + rotate(local[k], c, s);
+  return laid_out_for_;
+}
+
+void PosedCorners::update(const World& world, TaskSystem& tasks) {
+  prepare(world);
+  tasks.parallel_for(world.bodies.size(), kBodyGrain,
+                     [&](std::size_t begin, std::size_t end, unsigned) { update_range(world, begin, end); });
+}
+
+void PosedCorners::update_range(const World& world, std::size_t begin, std::size_t end) {
+  const ParticleStore& b = world.bodies;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Shape& shape = world.shapes[b.shape[i]];
+    const Vec2& x = b.position[i];
+    if (shape.vertices.empty()) {
+      const Vec2 r(shape.radius, shape.radius);
+      boxes_[i] = {x - r, x + r};
+      continue;
     }
-  });
+    const double c = std::cos(b.angle[i]), s = std::sin(b.angle[i]);
+    Vec2* out = corners_.data() + offset_[i];
+    Box box{x + rotate(shape.vertices[0], c, s), x + rotate(shape.vertices[0], c, s)};
+    for (std::size_t k = 0; k < shape.vertices.size(); ++k) {
+      out[k] = x + rotate(shape.vertices[k], c, s);
+      box.lo = box.lo.cwiseMin(out[k]);
+      box.hi = box.hi.cwiseMax(out[k]);
+    }
+    boxes_[i] = box;
+  }
 }
 
 }  // namespace polydem

@@ -1,10 +1,11 @@
 #pragma once
-// Every polygon's corners in the world frame, for the current positions and angles: computed
-// once per step (in parallel) and shared by the broadphase boxes, the narrowphase and the force
-// law, instead of each rotating the same corners again. Discs have no corners.
+// Every polygon's corners in the world frame, for the current positions and angles, and every
+// body's bounding box: computed once per step in one parallel pass and shared by the broadphase,
+// the narrowphase and the force law, instead of each rotating the same corners again. Discs
+// have no corners; their box is the centre plus and minus the radius.
 #include <vector>
 
-#include "types.hpp"
+#include "box.hpp"
 
 namespace polydem {
 
@@ -14,12 +15,21 @@ class TaskSystem;
 class PosedCorners {
  public:
   void update(const World& world, TaskSystem& tasks);
+  // update() in parts, for the engine's fused pass: prepare() sizes the arrays for the store's
+  // current layout (serial, cheap unless bodies came or went), then update_range() poses
+  // bodies [begin, end), any split, any order. Returns the layout version prepared for.
+  std::uint64_t prepare(const World& world);
+  void update_range(const World& world, std::size_t begin, std::size_t end);
   const Vec2* of(std::size_t body) const { return corners_.data() + offset_[body]; }
   int count(std::size_t body) const { return static_cast<int>(offset_[body + 1] - offset_[body]); }
+  // One box per body, in store order: tight around the corners of a polygon (so a long floor
+  // slab does not get a box as tall as it is wide).
+  const std::vector<Box>& boxes() const { return boxes_; }
 
  private:
   std::vector<std::uint32_t> offset_;
   std::vector<Vec2> corners_;
+  std::vector<Box> boxes_;
   std::uint64_t laid_out_for_ = ~0ull;  // the store's layout version the offsets were built for
 };
 

@@ -1,7 +1,14 @@
 #pragma once
 // The stage kinds of one time step (ARCHITECTURE.md section 1). Each is a small interface with
-// one coarse call per step: the loops over particles and pairs stay inside the plugin, where the
-// compiler can inline the kernels; there is never a virtual call per pair.
+// one coarse call per block of work: the loops over particles and pairs stay inside the plugin,
+// where the compiler can inline the kernels; there is never a virtual call per pair.
+//
+// The per-record and per-body stages work on ranges ([begin, end) of the contact records or of
+// the bodies, each item on its own), so that the engine can run two of them in one parallel pass:
+// detection and force law block by block, then force sums and corrector body by body. Every pass
+// wakes the threads once and waits for them once; on a virtual machine a wake-up costs tens of
+// microseconds, as much as a whole step of a few thousand discs, so passes are what a step's
+// parallel speedup is made of (bench/README.md).
 #include <string>
 
 #include "contact_table.hpp"
@@ -13,6 +20,12 @@ namespace polydem {
 struct World;
 class TaskSystem;
 class StateWriter;
+
+// Items per block of the ranged passes. Contacts: ~128 polygon pairs (a few microseconds each)
+// or disc pairs, enough to amortise handing out a block, few enough that two threads finish
+// within a block of each other. Bodies: the per-body work is a few dozen flops.
+inline constexpr std::size_t kContactGrain = 128;
+inline constexpr std::size_t kBodyGrain = 512;
 class StateReader;
 
 enum class StageKind { Broadphase, Narrowphase, Force, Integrator, Source, Boundary, Probe, Output };
@@ -38,7 +51,8 @@ class Stage {
   virtual void load_state(StateReader& /*in*/, const World& /*world*/) {}
 };
 
-// Finds every pair (i < j) whose bounding boxes overlap, at least one body mobile; sorted.
+// Finds every pair (i < j) whose bounding boxes (world.corners.boxes(), current when it is
+// called) overlap, at least one body mobile; sorted.
 class Broadphase : public Stage {
  public:
   virtual void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) = 0;
@@ -47,13 +61,20 @@ class Broadphase : public Stage {
 // For every record in world.contacts: distance, normal, contact point, touching flag.
 class Narrowphase : public Stage {
  public:
-  virtual void detect(World& world, TaskSystem& tasks) = 0;
+  // Records [begin, end) only, each independently of every other.
+  virtual void detect_range(World& world, std::size_t begin, std::size_t end) = 0;
+  // All records, in parallel (tests and tools; the engine fuses detect_range with the force law).
+  void detect(World& world, TaskSystem& tasks);
 };
 
 // For every touching record: the force and torques, into the record (never into the bodies).
 class ForceLaw : public Stage {
  public:
-  virtual void compute(World& world, TaskSystem& tasks) = 0;
+  // Records [begin, end) only, each independently of every other, after the narrowphase has
+  // seen them.
+  virtual void compute_range(World& world, std::size_t begin, std::size_t end) = 0;
+  // All records, in parallel (tests and tools).
+  void compute(World& world, TaskSystem& tasks);
   // Largest time step this law integrates stably for the current bodies (s), or +inf.
   virtual double stable_timestep(const World& world) const = 0;
   // Energy stored in the contacts' springs (J per unit depth), for energy bookkeeping.
@@ -69,8 +90,15 @@ class Integrator : public Stage {
  public:
   // Called at the start of every run, once the forces of the current state are known.
   virtual void start(World& /*world*/) {}
-  virtual void predict(World& world, TaskSystem& tasks) = 0;
-  virtual void correct(World& world, TaskSystem& tasks) = 0;
+  // Bodies [begin, end) only, each on its own; the engine runs it in the pass that poses the
+  // bodies (corners and boxes) for the broadphase.
+  virtual void predict_range(World& world, std::size_t begin, std::size_t end) = 0;
+  // Bodies [begin, end) only, once their force and torque sums are in the store; the engine
+  // runs it in the pass that makes the sums.
+  virtual void correct_range(World& world, std::size_t begin, std::size_t end) = 0;
+  // All bodies, in parallel (tests and tools).
+  void predict(World& world, TaskSystem& tasks);
+  void correct(World& world, TaskSystem& tasks);
 };
 
 // Inserts particles; called every step, after predict and before the broadphase.

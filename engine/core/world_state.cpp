@@ -118,8 +118,7 @@ void save_contacts(const ContactTable& contacts, StateWriter& out) {
 
 void load_contacts(StateReader& outer, ContactTable& contacts) {
   StateReader in = outer.block("contacts");
-  std::vector<Contact>& records = contacts.records();
-  records.resize(in.get<std::uint64_t>());
+  std::vector<Contact> records(in.get<std::uint64_t>());
   for (Contact& c : records) {
     in.get(c.i);
     in.get(c.j);
@@ -136,6 +135,7 @@ void load_contacts(StateReader& outer, ContactTable& contacts) {
     in.get(c.torque_j);
   }
   in.expect_end();
+  contacts.replace(std::move(records));
 }
 
 void save_world(const World& w, StateWriter& out) {

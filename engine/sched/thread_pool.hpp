@@ -1,13 +1,32 @@
 #pragma once
 // A pool of Boost.Thread workers behind the TaskSystem interface. The calling thread works too,
-// so `threads N` means N threads busy in a parallel_for. Idle workers sleep on a condition
-// variable (no spinning: on a 2-vCPU virtual machine a spinning worker steals the other
-// thread's core). Blocks are handed out by an atomic counter, so uneven blocks balance.
+// so `threads N` means N threads busy in a parallel_for.
+//
+// Built for a 2-vCPU virtual machine, where waking a sleeping thread takes ~25 microseconds (an
+// interrupt through the hypervisor) and nothing may spin:
+//
+//   * Idle workers sleep on a condition variable; nobody spins.
+//   * The caller never waits for a worker that has not started: it waits for unfinished
+//     *blocks*, not for workers. A helper that wakes after the caller has done every block
+//     finds nothing left and goes back to sleep; the caller has long returned. So a pass too
+//     small to share costs the caller one notify, not a wake-up round trip.
+//   * Each worker owns a segment of the blocks (worker w: the w-th of W equal parts) and takes
+//     its own blocks first, front to back, then helps the others with theirs. The same worker
+//     thus meets the same contacts and bodies step after step, and they stay in its core's
+//     cache (dynamic hand-out from one counter mixes them between cores every pass, which cost
+//     ~15% in cache misses on a 4500-heptagon packing). Uneven blocks still balance.
+//
+// Which worker runs a block never changes what the block computes (task_system.hpp), so none
+// of this touches results.
+//
+// Claims are made by compare-and-swap on cursors that carry the job's generation: a worker
+// that read an old job's description can never claim a block of a newer one.
 #include <atomic>
 #include <boost/thread/condition_variable.hpp>
 #include <boost/thread/mutex.hpp>
 #include <boost/thread/thread.hpp>
 #include <exception>
+#include <memory>
 #include <vector>
 
 #include "task_system.hpp"
@@ -25,21 +44,39 @@ class ThreadPoolTaskSystem final : public TaskSystem {
   void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) override;
 
  private:
+  // One worker's segment of the current job: the next block to hand out, packed with the
+  // job's generation (high 32 bits) so that a claim by CAS fails once the job is replaced.
+  struct alignas(64) Segment {
+    std::atomic<std::uint64_t> cursor{0};
+    std::atomic<std::size_t> end{0};
+  };
+  // Per-worker seconds inside blocks of the current job; each worker writes only its own.
+  struct alignas(64) Busy {
+    double seconds = 0;
+  };
+
   void helper_loop(unsigned worker);
-  void run_blocks(unsigned worker);
+  // Claims and runs blocks of job `generation` (own segment first) until none are left.
+  void work_on(std::uint32_t generation, unsigned worker);
+  bool claim(std::uint32_t generation, unsigned segment, std::size_t& block);
+  void finish_block();
 
   std::vector<boost::thread> helpers_;
+  std::unique_ptr<Segment[]> segments_;
+  std::unique_ptr<Busy[]> busy_;
+
+  // The job. Atomics because a late worker may read them while the next job is being written;
+  // what it read is only used if its claim (a CAS on a cursor of the same generation) succeeds.
+  std::atomic<const RangeFn*> fn_{nullptr};
+  std::atomic<std::size_t> n_{0}, grain_{1};
+  std::atomic<std::uint32_t> generation_{0};
+  std::atomic<std::size_t> unfinished_{0};  // blocks of the job not yet done
+  std::atomic<bool> failed_{false};         // a block threw: the remaining blocks are skipped
+
   boost::mutex mutex_;
   boost::condition_variable wake_, done_;
-  // The job being run; written under the mutex before `generation_` advances.
-  const RangeFn* fn_ = nullptr;
-  std::size_t n_ = 0, grain_ = 1, blocks_ = 0;
-  std::atomic<std::size_t> next_block_{0};
-  std::uint64_t generation_ = 0;
-  unsigned busy_helpers_ = 0;
-  bool stopping_ = false;
-  std::exception_ptr error_;
-  std::vector<double> busy_;  // per worker, seconds in the current call; each writes its own slot
+  bool stopping_ = false;     // under mutex_
+  std::exception_ptr error_;  // under mutex_
 };
 
 }  // namespace polydem

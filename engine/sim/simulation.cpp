@@ -1,5 +1,8 @@
 #include "simulation.hpp"
 
+#include <array>
+#include <chrono>
+#include <initializer_list>
 #include <cmath>
 #include <limits>
 #include <iostream>
@@ -8,9 +11,63 @@
 namespace polydem {
 namespace {
 
-// Bodies per block when summing forces: large enough to amortise a task, small enough that two
-// threads share a few hundred particles evenly.
-constexpr std::size_t kBodyGrain = 256;
+// One kernel of a fused pass: a part of the step and a callable on [begin, end), by reference
+// (no std::function, whose captures may allocate, in the step loop).
+struct PassKernel {
+  StagePart part;
+  void (*call)(const void* callable, std::size_t begin, std::size_t end);
+  const void* callable;
+};
+
+template <class F>
+PassKernel kernel(StagePart part, const F& f) {
+  return {part, [](const void* c, std::size_t begin, std::size_t end) { (*static_cast<const F*>(c))(begin, end); },
+          &f};
+}
+
+// Runs the kernels one after the other on every block of [0, n) in one parallel pass, so the
+// threads are woken and awaited once for all of them, and charges the pass to their parts in
+// proportion to what the blocks measured of each. A `side` task (its range is empty) runs once,
+// as the pass's first item, beside the blocks: work that needs no block's results.
+void fused_pass(TaskSystem& tasks, StageTimers& timers, std::vector<PassClock>& clocks, std::size_t n,
+                std::size_t grain, std::initializer_list<PassKernel> kernels, const PassKernel* side = nullptr) {
+  using Clock = std::chrono::steady_clock;
+  clocks.assign(tasks.workers(), PassClock{});
+  const std::size_t skip = side ? 1 : 0, items = TaskSystem::block_count(n, grain) + skip;
+  // One item per block, so the blocks are exactly those of parallel_for(n, grain).
+  tasks.parallel_for(items, 1, [&](std::size_t first, std::size_t last, unsigned worker) {
+    for (std::size_t item = first; item < last; ++item) {
+      auto start = Clock::now();
+      if (item < skip) {
+        side->call(side->callable, 0, 0);
+        clocks[worker].seconds[kernels.size()] += std::chrono::duration<double>(Clock::now() - start).count();
+        continue;
+      }
+      const std::size_t begin = (item - skip) * grain, end = std::min(n, begin + grain);
+      std::size_t k = 0;
+      for (const PassKernel& kernel : kernels) {
+        kernel.call(kernel.callable, begin, end);
+        const auto now = Clock::now();
+        clocks[worker].seconds[k++] += std::chrono::duration<double>(now - start).count();
+        start = now;
+      }
+    }
+  });
+  std::array<StageTimers::Share, PassClock::kParts> shares{};
+  const std::size_t parts = kernels.size() + skip;
+  double total = 0;
+  for (const PassClock& c : clocks)
+    for (std::size_t k = 0; k < parts; ++k) total += c.seconds[k];
+  std::size_t k = 0;
+  auto share = [&](StagePart part) {
+    double seconds = 0;
+    for (const PassClock& c : clocks) seconds += c.seconds[k];
+    shares[k++] = {part, total > 0 ? seconds / total : 1.0 / static_cast<double>(parts)};
+  };
+  for (const PassKernel& kernel : kernels) share(kernel.part);
+  if (side) share(side->part);
+  timers.lap_shares(shares.data(), parts);
+}
 
 // The engine's defaults: the simple, obviously correct set.
 constexpr std::pair<StageKind, const char*> kDefaultStages[] = {
@@ -141,7 +198,9 @@ bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
   // half-step of the integrator sees them (LAMMPS's setup does the same).
   timers_.start();
   world_.setup_pass = true;
+  world_.corners.update(world_, tasks_);
   compute_forces();
+  sum_forces(false);
   world_.setup_pass = false;
   integrator_->start(world_);
   if (!observed_start_) {
@@ -216,43 +275,61 @@ double Simulation::heap_agitation() const {
 }
 
 void Simulation::compute_forces() {
-  world_.corners.update(world_, tasks_);
   broadphase_->find_pairs(world_, tasks_, pairs_);
-  world_.contacts.update(pairs_);
+  const bool changed = world_.contacts.stage(pairs_);
   timers_.lap(StagePart::Broadphase);
-  narrowphase_->detect(world_, tasks_);
-  timers_.lap(StagePart::Narrowphase);
-  force_->compute(world_, tasks_);
-  timers_.lap(StagePart::Force);
-  sum_forces();
-  timers_.lap(StagePart::Sum);
+  // Block by block: the contact table carries each record's history over to the new pair set,
+  // the narrowphase detects, the force law loads, all while the block is in one core's cache,
+  // and the threads synchronise once for the three.
+  const auto carry = [&](std::size_t begin, std::size_t end) {
+    if (changed) world_.contacts.carry_over(begin, end);
+  };
+  const auto detect = [&](std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); };
+  const auto load = [&](std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); };
+  // The per-body index of the new pair set, for the sums of the next pass, beside the blocks.
+  const auto index = [&](std::size_t, std::size_t) { world_.contacts.index_bodies(world_.bodies.size()); };
+  const PassKernel side = kernel(StagePart::Sum, index);
+  fused_pass(tasks_, timers_, clocks_, world_.contacts.size(), kContactGrain,
+             {kernel(StagePart::Broadphase, carry), kernel(StagePart::Narrowphase, detect),
+              kernel(StagePart::Force, load)},
+             &side);
 }
 
 void Simulation::step() {
   timers_.start();
-  integrator_->predict(world_, tasks_);
-  timers_.lap(StagePart::Predict);
+  // Predictor and poses (corners, boxes) in one pass: each body is moved and posed by the
+  // same worker while it is in cache.
+  const std::uint64_t posed_layout = world_.corners.prepare(world_);
+  const auto predict = [&](std::size_t begin, std::size_t end) { integrator_->predict_range(world_, begin, end); };
+  const auto pose = [&](std::size_t begin, std::size_t end) { world_.corners.update_range(world_, begin, end); };
+  fused_pass(tasks_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
+             {kernel(StagePart::Predict, predict), kernel(StagePart::Broadphase, pose)});
   for (auto& b : boundaries_) b->update(world_);
   for (auto& s : sources_) s->insert(world_);
   check_timestep();
+  // Bodies came or went (a source poured, a drain removed): pose the new layout again. Rare:
+  // a pour adds one particle every hundred steps or so.
+  if (world_.bodies.layout_version() != posed_layout) world_.corners.update(world_, tasks_);
   timers_.lap(StagePart::Sources);
   compute_forces();
-  integrator_->correct(world_, tasks_);
+  sum_forces(true);
   world_.time += world_.dt;
   ++world_.step;
-  timers_.lap(StagePart::Correct);
   if (world_.step % 100 == 0) check_state();
   for (auto& o : observers_) o->observe(world_);
   timers_.lap(StagePart::Observe);
 }
 
-void Simulation::sum_forces() {
+void Simulation::sum_forces(bool and_correct) {
   ParticleStore& b = world_.bodies;
   ContactTable& table = world_.contacts;
-  table.index_bodies(b.size());
+  table.index_bodies(b.size());  // already built in the contact pass, unless bodies came since
+  timers_.lap(StagePart::Sum);
   const std::vector<Contact>& records = table.records();
   const Vec2 g = world_.gravity;
-  tasks_.parallel_for(b.size(), kBodyGrain, [&](std::size_t begin, std::size_t end, unsigned) {
+  // Each body's sum in its contacts' canonical order, whichever thread makes it; the corrector
+  // then moves the block's bodies while their sums are in cache, in the same pass.
+  const auto sum = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Vec2 f(0, 0);
       double t = 0;
@@ -271,7 +348,12 @@ void Simulation::sum_forces() {
       b.force[i] = f;
       b.torque[i] = t;
     }
-  });
+  };
+  const auto correct = [&](std::size_t begin, std::size_t end) {
+    if (and_correct) integrator_->correct_range(world_, begin, end);
+  };
+  fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
+             {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)});
 }
 
 void Simulation::check_state() const {

@@ -116,9 +116,10 @@ class Simulation {
   void load_loop_state(StateReader& in);
   void load_stage_states(StateReader& in);
   void ensure_core_stages();
-  void compute_forces();  // broadphase .. sum
+  void compute_forces();  // poses and boxes, broadphase, detection and force law
   void step();
-  void sum_forces();
+  // The force and torque sums of every body, and with `and_correct` the corrector, in one pass.
+  void sum_forces(bool and_correct);
   void check_state() const;
   void check_overlaps() const;
   void check_domain() const;
@@ -128,6 +129,7 @@ class Simulation {
   TaskSystem& tasks_;
   World world_;
   StageTimers timers_;
+  std::vector<PassClock> clocks_;  // scratch of the fused passes' timers
   long long steps_run_ = 0;
 
   std::unique_ptr<Broadphase> broadphase_;

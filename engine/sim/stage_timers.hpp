@@ -15,6 +15,13 @@ inline constexpr std::size_t kStageParts = 8;
 inline constexpr const char* kStagePartNames[kStageParts] = {
     "predict", "sources", "broadphase", "narrowphase", "force", "sum", "correct", "observe"};
 
+// What the blocks of a pass that runs several parts fused measured of each, per worker (a
+// cache line each, so that two workers never write one line).
+struct alignas(64) PassClock {
+  static constexpr std::size_t kParts = 4;
+  double seconds[kParts] = {};
+};
+
 class StageTimers {
  public:
   using Clock = std::chrono::steady_clock;
@@ -28,19 +35,30 @@ class StageTimers {
     last_ = Clock::now();
     if (tasks_) last_account_ = tasks_->account();
   }
+  struct Share {
+    StagePart part;
+    double share;
+  };
   void lap(StagePart part) {
+    const Share whole{part, 1.0};
+    lap_shares(&whole, 1);
+  }
+  // For a pass that ran several parts fused block by block: each part gets its share of the
+  // time since the last lap (and of the parallel accounts); the shares, summing to one, are
+  // what the blocks measured of each part. The pass's call is counted for the first part.
+  void lap_shares(const Share* shares, std::size_t count) {
     const auto now = Clock::now();
-    const std::size_t k = static_cast<std::size_t>(part);
-    seconds_[k] += std::chrono::duration<double>(now - last_).count();
+    const double elapsed = std::chrono::duration<double>(now - last_).count();
     last_ = now;
+    ParallelAccount delta;
     if (tasks_) {
       const ParallelAccount& a = tasks_->account();
-      parallel_[k].wall += a.wall - last_account_.wall;
-      parallel_[k].work += a.work - last_account_.work;
-      parallel_[k].critical += a.critical - last_account_.critical;
-      parallel_[k].calls += a.calls - last_account_.calls;
+      delta = {a.wall - last_account_.wall, a.work - last_account_.work, a.critical - last_account_.critical,
+               a.calls - last_account_.calls};
       last_account_ = a;
     }
+    for (std::size_t k = 0; k < count; ++k)
+      charge(static_cast<std::size_t>(shares[k].part), shares[k].share, elapsed, delta, k == 0 ? delta.calls : 0);
   }
   const ParallelAccount& parallel(std::size_t part) const { return parallel_[part]; }
   // Seconds of the part outside parallel_for calls.
@@ -60,6 +78,14 @@ class StageTimers {
   }
 
  private:
+  void charge(std::size_t k, double share, double elapsed, const ParallelAccount& delta, std::uint64_t calls) {
+    seconds_[k] += share * elapsed;
+    parallel_[k].wall += share * delta.wall;
+    parallel_[k].work += share * delta.work;
+    parallel_[k].critical += share * delta.critical;
+    parallel_[k].calls += calls;
+  }
+
   std::array<double, kStageParts> seconds_{};
   std::array<ParallelAccount, kStageParts> parallel_{};
   Clock::time_point last_ = Clock::now();

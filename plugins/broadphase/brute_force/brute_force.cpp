@@ -1,11 +1,12 @@
 #include "brute_force.hpp"
 
+#include "core/world.hpp"
 #include "sched/task_system.hpp"
 
 namespace polydem {
 
 void BruteForceBroadphase::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
-  compute_boxes(world, tasks, boxes_);
+  const std::vector<Box>& boxes = world.corners.boxes();
   const ParticleStore& b = world.bodies;
   const std::size_t n = b.size();
   // Rows i of the pair triangle are cut into blocks; each block collects its own pairs, and
@@ -17,7 +18,7 @@ void BruteForceBroadphase::find_pairs(const World& world, TaskSystem& tasks, Pai
     out.clear();
     for (std::size_t i = begin; i < end; ++i)
       for (std::size_t j = i + 1; j < n; ++j)
-        if (!(b.fixed(i) && b.fixed(j)) && overlap(boxes_[i], boxes_[j]))
+        if (!(b.fixed(i) && b.fixed(j)) && overlap(boxes[i], boxes[j]))
           out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
   });
   pairs.clear();

@@ -3,7 +3,7 @@
 // O(n^2): the obviously correct reference for the fast broadphases, and fine for a few hundred
 // particles.
 #include "core/stages.hpp"
-#include "geom/bounding_box.hpp"
+#include "core/box.hpp"
 
 namespace polydem {
 
@@ -12,7 +12,6 @@ class BruteForceBroadphase final : public Broadphase {
   void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) override;
 
  private:
-  std::vector<Box> boxes_;
   std::vector<PairList> per_block_;
 };
 

@@ -17,7 +17,7 @@ std::uint64_t key(std::int64_t cx, std::int64_t cy) {
 }  // namespace
 
 void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
-  compute_boxes(world, tasks, boxes_);
+  const std::vector<Box>& boxes = world.corners.boxes();
   const ParticleStore& b = world.bodies;
   pairs.clear();
   if (b.size() < 2) return;
@@ -39,7 +39,7 @@ void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs
   auto coord = [&](double v) { return static_cast<std::int64_t>(std::floor(v * inv)); };
   entries_.clear();
   for (std::uint32_t i = 0; i < b.size(); ++i) {
-    const Box& box = boxes_[i];
+    const Box& box = boxes[i];
     for (std::int64_t cx = coord(box.lo.x()); cx <= coord(box.hi.x()); ++cx)
       for (std::int64_t cy = coord(box.lo.y()); cy <= coord(box.hi.y()); ++cy) entries_.push_back({key(cx, cy), i});
   }
@@ -62,7 +62,7 @@ void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs
         for (std::size_t y = x + 1; y < cell_starts_[c + 1]; ++y) {
           const std::uint32_t i = entries_[x].body, j = entries_[y].body;
           if (b.fixed(i) && b.fixed(j)) continue;
-          const Box &bi = boxes_[i], &bj = boxes_[j];
+          const Box &bi = boxes[i], &bj = boxes[j];
           if (!overlap(bi, bj)) continue;
           if (key(coord(std::max(bi.lo.x(), bj.lo.x())), coord(std::max(bi.lo.y(), bj.lo.y()))) != here) continue;
           out.push_back({i, j});  // i < j: entries are sorted by body within a cell

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/stages.hpp"
-#include "geom/bounding_box.hpp"
+#include "core/box.hpp"
 
 namespace polydem {
 
@@ -22,7 +22,6 @@ class CellList final : public Broadphase {
     std::uint32_t body;
   };
   std::optional<double> cell_size_;
-  std::vector<Box> boxes_;
   std::vector<Entry> entries_;
   std::vector<std::size_t> cell_starts_;
   std::vector<PairList> per_block_;

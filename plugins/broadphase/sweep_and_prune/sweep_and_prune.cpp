@@ -86,7 +86,7 @@ void SweepAndPrune::sort_axis(int axis, const World& world, PairList& touched) {
 }
 
 void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
-  compute_boxes(world, tasks, boxes_);
+  boxes_ = world.corners.boxes().data();
   if (removal_version_ != world.bodies.removal_version() || world.bodies.size() < bodies_) {
     removal_version_ = world.bodies.removal_version();
     rebuild(world);

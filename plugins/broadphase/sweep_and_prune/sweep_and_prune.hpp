@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/stages.hpp"
-#include "geom/bounding_box.hpp"
+#include "core/box.hpp"
 
 namespace polydem {
 
@@ -31,7 +31,7 @@ class SweepAndPrune final : public Broadphase {
   void append_new_bodies(const World& world);
   void sort_axis(int axis, const World& world, PairList& touched);
 
-  std::vector<Box> boxes_;
+  const Box* boxes_ = nullptr;  // world.corners.boxes() of the current step
   std::vector<Bound> bounds_[2];
   PairList touched_[2], candidates_, merged_;
   std::size_t bodies_ = 0;

@@ -8,7 +8,6 @@
 #include "core/world.hpp"
 #include "force/common/stable_timestep.hpp"
 #include "force/common/tangential_spring.hpp"
-#include "sched/task_system.hpp"
 
 namespace polydem {
 
@@ -32,12 +31,12 @@ double damping_ratio_for_restitution(double e) {
   return 0.5 * (lo + hi);
 }
 
-void HookeForce::compute(World& world, TaskSystem& tasks) {
+void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end) {
   const ParticleStore& b = world.bodies;
   std::vector<Contact>& records = world.contacts.records();
   const double dt = world.dt;
   const bool update_history = !world.setup_pass;
-  tasks.parallel_for(records.size(), 256, [&](std::size_t begin, std::size_t end, unsigned) {
+  {
     for (std::size_t k = begin; k < end; ++k) {
       Contact& c = records[k];
       if (!c.touching) {
@@ -70,7 +69,7 @@ void HookeForce::compute(World& world, TaskSystem& tasks) {
       c.torque_j = cross(rj, f);
       c.torque_i = -cross(ri, f);
     }
-  });
+  }
 }
 
 std::optional<ExportedLaw> HookeForce::exported() const {

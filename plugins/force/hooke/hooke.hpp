@@ -33,7 +33,7 @@ double damping_ratio_for_restitution(double restitution);
 class HookeForce final : public ForceLaw {
  public:
   explicit HookeForce(const HookeParameters& p) : p_(p) {}
-  void compute(World& world, TaskSystem& tasks) override;
+  void compute_range(World& world, std::size_t begin, std::size_t end) override;
   double stable_timestep(const World& world) const override;
   double stored_energy(const World& world) const override;
   // Discs with discs or polygons; polygon pairs overlap by area, not by depth.

@@ -33,7 +33,7 @@ template <OverlapPolygonFn Clip>
 class OverlapAreaForce final : public ForceLaw {
  public:
   explicit OverlapAreaForce(const OverlapAreaParameters& p) : p_(p) {}
-  void compute(World& world, TaskSystem& tasks) override;
+  void compute_range(World& world, std::size_t begin, std::size_t end) override;
   double stable_timestep(const World& world) const override;
   double stored_energy(const World& world) const override;
 

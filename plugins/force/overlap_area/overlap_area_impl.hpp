@@ -7,7 +7,6 @@
 #include "force/common/stable_timestep.hpp"
 #include "force/common/tangential_spring.hpp"
 #include "overlap_area.hpp"
-#include "sched/task_system.hpp"
 
 namespace polydem {
 namespace overlap_area_detail {
@@ -68,13 +67,13 @@ OverlapGeometry contact_overlap(const World& w, const Contact& c) {
 }  // namespace overlap_area_detail
 
 template <OverlapPolygonFn Clip>
-void OverlapAreaForce<Clip>::compute(World& world, TaskSystem& tasks) {
+void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std::size_t end) {
   const ParticleStore& b = world.bodies;
   std::vector<Contact>& records = world.contacts.records();
   const double dt = world.dt;
   const bool update = !world.setup_pass;
   const double kt = 2.0 / 7.0 * p_.modulus;
-  tasks.parallel_for(records.size(), 128, [&](std::size_t begin, std::size_t end, unsigned) {
+  {
     for (std::size_t k = begin; k < end; ++k) {
       Contact& c = records[k];
       const OverlapGeometry g =
@@ -110,7 +109,7 @@ void OverlapAreaForce<Clip>::compute(World& world, TaskSystem& tasks) {
       c.torque_j = cross(rj, f);
       c.torque_i = -cross(ri, f);
     }
-  });
+  }
 }
 
 template <OverlapPolygonFn Clip>

@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "core/world.hpp"
-#include "sched/task_system.hpp"
 
 namespace polydem {
 namespace {
@@ -79,30 +78,26 @@ void GearIntegrator::start(World& world) {
   }
 }
 
-void GearIntegrator::predict(World& world, TaskSystem& tasks) {
+void GearIntegrator::predict_range(World& world, std::size_t begin, std::size_t end) {
   ParticleStore& b = world.bodies;
   const double dt = world.dt;
-  tasks.parallel_for(b.size(), 1024, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (b.fixed(i)) continue;
-      predict_one(b.position[i], b.velocity[i], b.position_derivatives[i], order_, dt);
-      predict_one(b.angle[i], b.omega[i], b.angle_derivatives[i], order_, dt);
-    }
-  });
+  for (std::size_t i = begin; i < end; ++i) {
+    if (b.fixed(i)) continue;
+    predict_one(b.position[i], b.velocity[i], b.position_derivatives[i], order_, dt);
+    predict_one(b.angle[i], b.omega[i], b.angle_derivatives[i], order_, dt);
+  }
 }
 
-void GearIntegrator::correct(World& world, TaskSystem& tasks) {
+void GearIntegrator::correct_range(World& world, std::size_t begin, std::size_t end) {
   ParticleStore& b = world.bodies;
   const double dt = world.dt;
-  tasks.parallel_for(b.size(), 1024, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (b.fixed(i)) continue;
-      const Vec2 a = b.inv_mass[i] * b.force[i];
-      const double alpha = b.inv_inertia[i] * b.torque[i];
-      correct_one(b.position[i], b.velocity[i], b.position_derivatives[i], a, order_, c_, dt);
-      correct_one(b.angle[i], b.omega[i], b.angle_derivatives[i], alpha, order_, c_, dt);
-    }
-  });
+  for (std::size_t i = begin; i < end; ++i) {
+    if (b.fixed(i)) continue;
+    const Vec2 a = b.inv_mass[i] * b.force[i];
+    const double alpha = b.inv_inertia[i] * b.torque[i];
+    correct_one(b.position[i], b.velocity[i], b.position_derivatives[i], a, order_, c_, dt);
+    correct_one(b.angle[i], b.omega[i], b.angle_derivatives[i], alpha, order_, c_, dt);
+  }
 }
 
 }  // namespace polydem

@@ -17,8 +17,8 @@ class GearIntegrator final : public Integrator {
   explicit GearIntegrator(int order);
   // Bodies that have no derivatives yet take their acceleration from the current forces.
   void start(World& world) override;
-  void predict(World& world, TaskSystem& tasks) override;
-  void correct(World& world, TaskSystem& tasks) override;
+  void predict_range(World& world, std::size_t begin, std::size_t end) override;
+  void correct_range(World& world, std::size_t begin, std::size_t end) override;
   int order() const { return order_; }
 
  private:

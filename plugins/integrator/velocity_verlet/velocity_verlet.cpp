@@ -1,7 +1,6 @@
 #include "velocity_verlet.hpp"
 
 #include "core/world.hpp"
-#include "sched/task_system.hpp"
 
 namespace polydem {
 namespace {
@@ -14,24 +13,19 @@ void kick(ParticleStore& b, std::size_t i, double half_dt) {
 
 }  // namespace
 
-void VelocityVerlet::predict(World& world, TaskSystem& tasks) {
+void VelocityVerlet::predict_range(World& world, std::size_t begin, std::size_t end) {
   ParticleStore& b = world.bodies;
   const double dt = world.dt;
-  tasks.parallel_for(b.size(), 1024, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t i = begin; i < end; ++i) {
-      kick(b, i, 0.5 * dt);
-      b.position[i] += dt * b.velocity[i];
-      b.angle[i] += dt * b.omega[i];
-    }
-  });
+  for (std::size_t i = begin; i < end; ++i) {
+    kick(b, i, 0.5 * dt);
+    b.position[i] += dt * b.velocity[i];
+    b.angle[i] += dt * b.omega[i];
+  }
 }
 
-void VelocityVerlet::correct(World& world, TaskSystem& tasks) {
+void VelocityVerlet::correct_range(World& world, std::size_t begin, std::size_t end) {
   ParticleStore& b = world.bodies;
-  const double dt = world.dt;
-  tasks.parallel_for(b.size(), 1024, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t i = begin; i < end; ++i) kick(b, i, 0.5 * dt);
-  });
+  for (std::size_t i = begin; i < end; ++i) kick(b, i, 0.5 * world.dt);
 }
 
 }  // namespace polydem

@@ -9,8 +9,8 @@ namespace polydem {
 
 class VelocityVerlet final : public Integrator {
  public:
-  void predict(World& world, TaskSystem& tasks) override;
-  void correct(World& world, TaskSystem& tasks) override;
+  void predict_range(World& world, std::size_t begin, std::size_t end) override;
+  void correct_range(World& world, std::size_t begin, std::size_t end) override;
 };
 
 }  // namespace polydem

@@ -4,8 +4,8 @@
 
 namespace polydem {
 
-void ClosestFeatureNarrowphase::detect(World& world, TaskSystem& tasks) {
-  detect_contacts(world, tasks, [](const PolygonView& a, const PolygonView& b, const Contact& c) {
+void ClosestFeatureNarrowphase::detect_range(World& world, std::size_t begin, std::size_t end) {
+  detect_contacts(world, begin, end, [](const PolygonView& a, const PolygonView& b, const Contact& c) {
     return closest_feature_distance(a, b, c.feature_i, c.feature_j);
   });
 }

@@ -6,49 +6,46 @@
 #include "core/world.hpp"
 #include "geom/disc_contacts.hpp"
 #include "geom/polygon_distance.hpp"
-#include "sched/task_system.hpp"
 
 namespace polydem {
 
 // PolygonPair: PolygonDistance(const PolygonView& i, const PolygonView& j, const Contact& c)
 template <class PolygonPair>
-void detect_contacts(World& world, TaskSystem& tasks, PolygonPair polygon_pair) {
+void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPair polygon_pair) {
   std::vector<Contact>& records = world.contacts.records();
   const ParticleStore& b = world.bodies;
-  tasks.parallel_for(records.size(), 256, [&](std::size_t begin, std::size_t end, unsigned) {
-    for (std::size_t k = begin; k < end; ++k) {
-      Contact& c = records[k];
-      const Shape& si = world.shapes[b.shape[c.i]];
-      const Shape& sj = world.shapes[b.shape[c.j]];
-      if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
-        const PolygonView pi{world.corners.of(c.i), world.corners.count(c.i)};
-        const PolygonView pj{world.corners.of(c.j), world.corners.count(c.j)};
-        const PolygonDistance d = polygon_pair(pi, pj, c);
-        c.touching = d.overlap;
-        c.distance = d.distance;  // 0 when overlapping: the force law measures the overlap area
-        c.feature_i = d.feature_a;
-        c.feature_j = d.feature_b;
-        if (!d.overlap) {
-          c.point = 0.5 * (d.point_a + d.point_b);
-          if (d.distance > 0) c.normal = (d.point_b - d.point_a) / d.distance;
-        }
-        continue;
+  for (std::size_t k = begin; k < end; ++k) {
+    Contact& c = records[k];
+    const Shape& si = world.shapes[b.shape[c.i]];
+    const Shape& sj = world.shapes[b.shape[c.j]];
+    if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
+      const PolygonView pi{world.corners.of(c.i), world.corners.count(c.i)};
+      const PolygonView pj{world.corners.of(c.j), world.corners.count(c.j)};
+      const PolygonDistance d = polygon_pair(pi, pj, c);
+      c.touching = d.overlap;
+      c.distance = d.distance;  // 0 when overlapping: the force law measures the overlap area
+      c.feature_i = d.feature_a;
+      c.feature_j = d.feature_b;
+      if (!d.overlap) {
+        c.point = 0.5 * (d.point_a + d.point_b);
+        if (d.distance > 0) c.normal = (d.point_b - d.point_a) / d.distance;
       }
-      ContactGeometry g;
-      if (si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc) {
-        g = disc_disc(b.position[c.i], si.radius, b.position[c.j], sj.radius);
-      } else if (si.kind == ShapeKind::Disc) {
-        g = disc_polygon(b.position[c.i], si.radius, sj, b.position[c.j], b.angle[c.j]);
-      } else {
-        g = disc_polygon(b.position[c.j], sj.radius, si, b.position[c.i], b.angle[c.i]);
-        g.normal = -g.normal;  // from i to j
-      }
-      c.distance = g.distance;
-      c.normal = g.normal;
-      c.point = g.point;
-      c.touching = g.distance < 0;
+      continue;
     }
-  });
+    ContactGeometry g;
+    if (si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc) {
+      g = disc_disc(b.position[c.i], si.radius, b.position[c.j], sj.radius);
+    } else if (si.kind == ShapeKind::Disc) {
+      g = disc_polygon(b.position[c.i], si.radius, sj, b.position[c.j], b.angle[c.j]);
+    } else {
+      g = disc_polygon(b.position[c.j], sj.radius, si, b.position[c.i], b.angle[c.i]);
+      g.normal = -g.normal;  // from i to j
+    }
+    c.distance = g.distance;
+    c.normal = g.normal;
+    c.point = g.point;
+    c.touching = g.distance < 0;
+  }
 }
 
 }  // namespace polydem

@@ -4,8 +4,8 @@
 
 namespace polydem {
 
-void ExhaustiveNarrowphase::detect(World& world, TaskSystem& tasks) {
-  detect_contacts(world, tasks, [](const PolygonView& a, const PolygonView& b, const Contact&) {
+void ExhaustiveNarrowphase::detect_range(World& world, std::size_t begin, std::size_t end) {
+  detect_contacts(world, begin, end, [](const PolygonView& a, const PolygonView& b, const Contact&) {
     return exhaustive_distance(a, b);
   });
 }

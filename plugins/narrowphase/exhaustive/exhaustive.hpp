@@ -8,7 +8,7 @@ namespace polydem {
 
 class ExhaustiveNarrowphase final : public Narrowphase {
  public:
-  void detect(World& world, TaskSystem& tasks) override;
+  void detect_range(World& world, std::size_t begin, std::size_t end) override;
 };
 
 }  // namespace polydem

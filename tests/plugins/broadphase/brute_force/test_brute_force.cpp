@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
+#include "geom/bounding_box.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {
