@@ -8,7 +8,7 @@
 // detection and force law block by block, then force sums and corrector body by body. Every pass
 // wakes the threads once and waits for them once; on a virtual machine a wake-up costs tens of
 // microseconds, as much as a whole step of a few thousand discs, so passes are what a step's
-// parallel speedup is made of (bench/README.md).
+// parallel speedup is made of (README.md, "Benchmarks").
 #include <string>
 
 #include "contact_table.hpp"

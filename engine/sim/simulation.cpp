@@ -7,6 +7,7 @@
 #include <limits>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace polydem {
 namespace {
@@ -32,6 +33,7 @@ PassKernel kernel(StagePart part, const F& f) {
 void fused_pass(TaskSystem& tasks, StageTimers& timers, std::vector<PassClock>& clocks, std::size_t n,
                 std::size_t grain, std::initializer_list<PassKernel> kernels, const PassKernel* side = nullptr) {
   using Clock = std::chrono::steady_clock;
+  if (kernels.size() + (side ? 1 : 0) > PassClock::kParts) throw std::logic_error("fused_pass: too many kernels");
   clocks.assign(tasks.workers(), PassClock{});
   const std::size_t skip = side ? 1 : 0, items = TaskSystem::block_count(n, grain) + skip;
   // One item per block, so the blocks are exactly those of parallel_for(n, grain).
