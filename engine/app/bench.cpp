@@ -86,7 +86,7 @@ std::string packing_case(const std::string& shape, long particles, int corners, 
       << " pattern hexagonal radii " << (disc ? "0.0045,0.005" : "0.005") << " seed 1";
     if (!disc) c << " shape roundish corners " << corners;
   }
-  c << "\nbroadphase sweep_and_prune\nnarrowphase closest_feature\n";
+  c << "\nbroadphase sweep_and_prune skin " << exact(r / 10) << "\nnarrowphase closest_feature\n";
   // Discs: damping as gamma_n times the reduced mass (damping ratio about 0.24, restitution 0.5,
   // for two mean discs), the form every peer code has, so that a saved packing exports.
   if (disc) c << "force hooke kn 1e6 damping 1600 tangential_damping no friction 0.5\nintegrator velocity_verlet\n";

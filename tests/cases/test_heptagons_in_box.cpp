@@ -25,11 +25,11 @@ struct Outcome {
   std::size_t touching;
 };
 
-Outcome run(const Variables& vars, unsigned threads = 1) {
+Outcome run(const Variables& vars, unsigned threads = 1, const std::string& text = case_text()) {
   Variables v{{"count", "150"}, {"fill_top", "0.2"}, {"steps", "10000"}};
   for (const auto& [k, x] : vars) v[k] = x;
   const std::string dir = test::temp_dir("heptagons");
-  auto r = test::run_case(case_text(), threads, dir, v, "heptagons_in_box.case");
+  auto r = test::run_case(text, threads, dir, v, "heptagons_in_box.case");
   std::size_t touching = 0;
   for (const Contact& c : r->world().contacts.records()) touching += c.touching;
   return {state_hash(r->world().bodies), touching};
@@ -41,6 +41,21 @@ TEST(HeptagonsInBox, FastAndSlowTwinsGiveTheSameTrajectory) {
   EXPECT_EQ(run({{"broadphase", "brute_force"}}).hash, fast.hash) << "sweep_and_prune vs brute_force";
   EXPECT_EQ(run({{"broadphase", "cell_list"}}).hash, fast.hash) << "cell_list vs brute_force";
   EXPECT_EQ(run({{"narrowphase", "exhaustive"}}).hash, fast.hash) << "closest_feature vs exhaustive";
+}
+
+TEST(HeptagonsInBox, SkinChangesNothingButTheWork) {
+  // A skin makes the pair list a superset that is re-sorted only when a body leaves its grown
+  // box; candidates that do not touch get no force and keep no history, so the trajectory is
+  // the same bits. Skins from a tenth of a radius to a whole one (radius 5 mm).
+  auto with_skin = [](const std::string& skin) {
+    std::string text = case_text();
+    const std::string line = "broadphase  ${broadphase}";
+    return text.replace(text.find(line), line.size(), "broadphase sweep_and_prune skin " + skin);
+  };
+  const Outcome exact = run({});
+  for (const char* skin : {"0.0005", "0.005"})
+    EXPECT_EQ(run({}, 1, with_skin(skin)).hash, exact.hash) << "skin " << skin;
+  EXPECT_EQ(run({}, 2, with_skin("0.002")).hash, exact.hash) << "skin, 2 threads";
 }
 
 TEST(HeptagonsInBox, SameBitsForOneTwoAndFourThreads) {

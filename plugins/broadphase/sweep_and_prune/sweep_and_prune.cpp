@@ -85,14 +85,38 @@ void SweepAndPrune::sort_axis(int axis, const World& world, PairList& touched) {
   }
 }
 
+void SweepAndPrune::grow_boxes(const World& world, std::size_t from) {
+  const std::vector<Box>& tight = world.corners.boxes();
+  boxes_.resize(tight.size());
+  const Vec2 grow(skin_, skin_);
+  for (std::size_t i = from; i < tight.size(); ++i) boxes_[i] = {tight[i].lo - grow, tight[i].hi + grow};
+}
+
+bool SweepAndPrune::every_box_inside(const World& world) const {
+  const std::vector<Box>& tight = world.corners.boxes();
+  for (std::size_t i = 0; i < bodies_; ++i) {
+    const Box& t = tight[i];
+    const Box& g = boxes_[i];
+    if (t.lo.x() < g.lo.x() || t.lo.y() < g.lo.y() || t.hi.x() > g.hi.x() || t.hi.y() > g.hi.y()) return false;
+  }
+  return true;
+}
+
 void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
-  boxes_ = world.corners.boxes().data();
   if (removal_version_ != world.bodies.removal_version() || world.bodies.size() < bodies_) {
     removal_version_ = world.bodies.removal_version();
+    grow_boxes(world, 0);
     rebuild(world);
     pairs = candidates_;
     return;
   }
+  // Nothing came and nothing left its grown box: the pair set is what it was. (With skin 0 this
+  // holds only when nothing moved, and the sort would find no swap either.)
+  if (world.bodies.size() == bodies_ && every_box_inside(world)) {
+    pairs = candidates_;
+    return;
+  }
+  grow_boxes(world, 0);
   append_new_bodies(world);
   tasks.parallel_for(2, 1, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t axis = begin; axis < end; ++axis) sort_axis(static_cast<int>(axis), world, touched_[axis]);

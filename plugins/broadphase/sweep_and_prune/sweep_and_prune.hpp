@@ -10,6 +10,14 @@
 // x and y are two tasks on the task system; their touched pairs are merged in a fixed order, so
 // the pair list is the same for any thread count. Bodies added since the last step are appended
 // and sorted in like any other move; removals (indices shift) rebuild from scratch.
+//
+// `skin` (m) sorts boxes grown by that much on every side, as LAMMPS's neighbour skin: the pairs
+// are those whose grown boxes overlap (a superset), and while every body's box stays inside the
+// grown box it had at the last sort, no pair can have come or gone, so the step skips the sort
+// and the pair list (and with it the contact table) stays as it is. Forces do not change: a
+// candidate that does not touch gets none, and every contact law forgets a contact's history
+// when it stops touching, not when it stops being a candidate. skin 0: exactly the overlapping
+// boxes (the brute_force twin's set), sorted every step something moved.
 #include <vector>
 
 #include "core/stages.hpp"
@@ -19,6 +27,7 @@ namespace polydem {
 
 class SweepAndPrune final : public Broadphase {
  public:
+  explicit SweepAndPrune(double skin = 0) : skin_(skin) {}
   void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) override;
 
  private:
@@ -30,8 +39,11 @@ class SweepAndPrune final : public Broadphase {
   void rebuild(const World& world);
   void append_new_bodies(const World& world);
   void sort_axis(int axis, const World& world, PairList& touched);
+  void grow_boxes(const World& world, std::size_t from);
+  bool every_box_inside(const World& world) const;
 
-  const Box* boxes_ = nullptr;  // world.corners.boxes() of the current step
+  double skin_;
+  std::vector<Box> boxes_;  // the bodies' boxes grown by the skin, as of the last sort
   std::vector<Bound> bounds_[2];
   PairList touched_[2], candidates_, merged_;
   std::size_t bodies_ = 0;
