@@ -3,13 +3,15 @@
 # `polydem bench` (dense settled packing; 3 timed repetitions after the warm-up). Appends to
 # bench/results/sweep-<date>.csv with the machine's core count and CPU.
 #   bench/sweep.sh [POLYDEM] [N ...]      defaults: build/polydem, 1000 4500 16000 64000
+# The best repetition's stage table of every run goes to stderr.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 polydem=${1:-build/polydem}
 shift || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(1000 4500 16000 64000)
-out=bench/results/sweep-$(date +%Y-%m-%d).csv
+# One file per date and commit, so that a file's rows all come from one build.
+out=bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv
 [ -f "$out" ] || echo "shape,particles,threads,steps,contacts_per_particle,particle_steps_per_second,best_particle_steps_per_second,cores,cpu" > "$out"
 for shape in heptagon disc; do
   for n in "${sizes[@]}"; do

@@ -280,7 +280,14 @@ int main(int argc, char** argv) {
   }
   if (command == "run") return run_command(argc, argv);
   if (command == "plugins") return plugins_command(argc, argv);
-  if (command == "bench") return bench_command(argc, argv);
+  if (command == "bench") {
+    try {
+      return bench_command(argc, argv);
+    } catch (const std::exception& e) {  // a packing that cannot be built, a run that blew up
+      std::cerr << "polydem bench: " << e.what() << "\n";
+      return 1;
+    }
+  }
   if (command == "export") return export_command(argc, argv);
   usage_error("unknown command '" + command + "'");
 }
