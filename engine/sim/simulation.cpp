@@ -325,7 +325,7 @@ void Simulation::step() {
 void Simulation::sum_forces(bool and_correct) {
   ParticleStore& b = world_.bodies;
   ContactTable& table = world_.contacts;
-  table.index_bodies(b.size());  // already built in the contact pass, unless bodies came since
+  table.index_bodies(b.size());  // built beside the contact pass already: a check here
   timers_.lap(StagePart::Sum);
   const std::vector<Contact>& records = table.records();
   const Vec2 g = world_.gravity;
