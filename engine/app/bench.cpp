@@ -73,10 +73,9 @@ std::string packing_case(const std::string& shape, long particles, int corners, 
   const double r = 0.005;
   const long per_row = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(particles)))));
   const long rows = (particles + per_row - 1) / per_row;
-  // Room for per_row particles in the shifted rows too, with half a diameter to spare: exactly
-  // (per_row + 1/2) diameters lost particles at some N (16000).
-  const double width = (static_cast<double>(per_row) + 1) * 2 * r;
-  const double height = (static_cast<double>(rows) + 2) * std::sqrt(3.0) * r + 2 * r;  // a spare row
+  const double width = (static_cast<double>(per_row) + 0.5) * 2 * r;
+  // A spare row: at some N (16000) the lattice holds one particle less in every other row.
+  const double height = (static_cast<double>(rows) + 2) * std::sqrt(3.0) * r + 2 * r;
   const bool disc = shape == "disc";
   std::ostringstream c;
   c << "timestep " << (disc ? "5e-5" : "2e-5") << "\ngravity 0 -9.81\n"
