@@ -39,9 +39,9 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
     }
     const double c = std::cos(b.angle[i]), s = std::sin(b.angle[i]);
     Vec2* out = corners_.data() + offset_[i];
-    Box box{x + rotate(shape.vertices[0], c, s), x + rotate(shape.vertices[0], c, s)};
-    for (std::size_t k = 0; k < shape.vertices.size(); ++k) {
-      out[k] = x + rotate(shape.vertices[k], c, s);
+    for (std::size_t k = 0; k < shape.vertices.size(); ++k) out[k] = x + rotate(shape.vertices[k], c, s);
+    Box box{out[0], out[0]};
+    for (std::size_t k = 1; k < shape.vertices.size(); ++k) {
       box.lo = box.lo.cwiseMin(out[k]);
       box.hi = box.hi.cwiseMax(out[k]);
     }

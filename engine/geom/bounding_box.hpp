@@ -1,9 +1,7 @@
 #pragma once
-// Axis-aligned bounding boxes of bodies in their current pose: what every broadphase sorts or
-// bins. Tight for polygons (rotated corners), so a long floor slab does not get a box as tall
-// as it is wide.
-// The boxes of the current step are computed with the corners, in one pass, and kept in
-// world.corners (core/posed_corners.hpp); this is the box of one body in any pose.
+// The bounding box of one body in any pose, from its shape: tight for polygons (rotated
+// corners). The boxes of the current step are made with the posed corners instead, in one pass
+// (world.corners.boxes(), core/posed_corners.hpp); this is their independent reference.
 #include "../core/box.hpp"
 #include "../core/shape_library.hpp"
 

@@ -85,11 +85,11 @@ void SweepAndPrune::sort_axis(int axis, const World& world, PairList& touched) {
   }
 }
 
-void SweepAndPrune::grow_boxes(const World& world, std::size_t from) {
+void SweepAndPrune::grow_boxes(const World& world) {
   const std::vector<Box>& tight = world.corners.boxes();
   boxes_.resize(tight.size());
   const Vec2 grow(skin_, skin_);
-  for (std::size_t i = from; i < tight.size(); ++i) boxes_[i] = {tight[i].lo - grow, tight[i].hi + grow};
+  for (std::size_t i = 0; i < tight.size(); ++i) boxes_[i] = {tight[i].lo - grow, tight[i].hi + grow};
 }
 
 bool SweepAndPrune::every_box_inside(const World& world) const {
@@ -105,7 +105,7 @@ bool SweepAndPrune::every_box_inside(const World& world) const {
 void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
   if (removal_version_ != world.bodies.removal_version() || world.bodies.size() < bodies_) {
     removal_version_ = world.bodies.removal_version();
-    grow_boxes(world, 0);
+    grow_boxes(world);
     rebuild(world);
     pairs = candidates_;
     return;
@@ -116,7 +116,7 @@ void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& 
     pairs = candidates_;
     return;
   }
-  grow_boxes(world, 0);
+  grow_boxes(world);
   append_new_bodies(world);
   tasks.parallel_for(2, 1, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t axis = begin; axis < end; ++axis) sort_axis(static_cast<int>(axis), world, touched_[axis]);

@@ -39,7 +39,7 @@ class SweepAndPrune final : public Broadphase {
   void rebuild(const World& world);
   void append_new_bodies(const World& world);
   void sort_axis(int axis, const World& world, PairList& touched);
-  void grow_boxes(const World& world, std::size_t from);
+  void grow_boxes(const World& world);
   bool every_box_inside(const World& world) const;
 
   double skin_;

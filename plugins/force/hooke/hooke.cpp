@@ -36,39 +36,37 @@ void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end)
   std::vector<Contact>& records = world.contacts.records();
   const double dt = world.dt;
   const bool update_history = !world.setup_pass;
-  {
-    for (std::size_t k = begin; k < end; ++k) {
-      Contact& c = records[k];
-      if (!c.touching) {
-        c.force = Vec2(0, 0);
-        c.torque_i = c.torque_j = 0;
-        if (update_history) c.tangential_spring = Vec2(0, 0);  // the contact broke
-        continue;
-      }
-      const std::uint32_t i = c.i, j = c.j;
-      if (!handles(world.shapes[b.shape[i]].kind, world.shapes[b.shape[j]].kind))
-        throw std::runtime_error("force hooke models disc contacts (disc-disc, disc-polygon); polygon pairs "
-                                 "overlap by area: use force overlap_area");
-      const Vec2& n = c.normal;
-      const double overlap = -c.distance;
-      const Vec2 ri = c.point - b.position[i];
-      const Vec2 rj = c.point - b.position[j];
-      const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
-      const double vn = v_rel.dot(n);
-      const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
-      const double cn = p_.gamma_n >= 0 ? p_.gamma_n * reduced_mass
-                                        : 2 * p_.damping_ratio * std::sqrt(p_.kn * reduced_mass);
-      const double fn = std::max(0.0, p_.kn * overlap - cn * vn);
-
-      const Vec2 vt = v_rel - vn * n;
-      const double ct = p_.tangential_damping ? cn : 0.0;
-      const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, p_.kt, ct, p_.friction * fn,
-                                              update_history);
-      const Vec2 f = fn * n + ft;  // on j
-      c.force = f;
-      c.torque_j = cross(rj, f);
-      c.torque_i = -cross(ri, f);
+  for (std::size_t k = begin; k < end; ++k) {
+    Contact& c = records[k];
+    if (!c.touching) {
+      c.force = Vec2(0, 0);
+      c.torque_i = c.torque_j = 0;
+      if (update_history) c.tangential_spring = Vec2(0, 0);  // the contact broke
+      continue;
     }
+    const std::uint32_t i = c.i, j = c.j;
+    if (!handles(world.shapes[b.shape[i]].kind, world.shapes[b.shape[j]].kind))
+      throw std::runtime_error("force hooke models disc contacts (disc-disc, disc-polygon); polygon pairs "
+                               "overlap by area: use force overlap_area");
+    const Vec2& n = c.normal;
+    const double overlap = -c.distance;
+    const Vec2 ri = c.point - b.position[i];
+    const Vec2 rj = c.point - b.position[j];
+    const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
+    const double vn = v_rel.dot(n);
+    const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
+    const double cn = p_.gamma_n >= 0 ? p_.gamma_n * reduced_mass
+                                      : 2 * p_.damping_ratio * std::sqrt(p_.kn * reduced_mass);
+    const double fn = std::max(0.0, p_.kn * overlap - cn * vn);
+
+    const Vec2 vt = v_rel - vn * n;
+    const double ct = p_.tangential_damping ? cn : 0.0;
+    const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, p_.kt, ct, p_.friction * fn,
+                                            update_history);
+    const Vec2 f = fn * n + ft;  // on j
+    c.force = f;
+    c.torque_j = cross(rj, f);
+    c.torque_i = -cross(ri, f);
   }
 }
 

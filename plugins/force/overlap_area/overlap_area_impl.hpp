@@ -73,42 +73,40 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
   const double dt = world.dt;
   const bool update = !world.setup_pass;
   const double kt = 2.0 / 7.0 * p_.modulus;
-  {
-    for (std::size_t k = begin; k < end; ++k) {
-      Contact& c = records[k];
-      const OverlapGeometry g =
-          c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c) : OverlapGeometry{};
-      if (!(g.area > 0)) {
-        c.force = Vec2(0, 0);
-        c.torque_i = c.torque_j = 0;
-        if (update) {  // the contact broke: its history goes
-          c.tangential_spring = Vec2(0, 0);
-          c.old_area = 0;
-        }
-        continue;
+  for (std::size_t k = begin; k < end; ++k) {
+    Contact& c = records[k];
+    const OverlapGeometry g =
+        c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c) : OverlapGeometry{};
+    if (!(g.area > 0)) {
+      c.force = Vec2(0, 0);
+      c.torque_i = c.torque_j = 0;
+      if (update) {  // the contact broke: its history goes
+        c.tangential_spring = Vec2(0, 0);
+        c.old_area = 0;
       }
-      const std::uint32_t i = c.i, j = c.j;
-      const Vec2 ri = g.centroid - b.position[i];
-      const Vec2 rj = g.centroid - b.position[j];
-      const double lc = overlap_area_detail::characteristic_length(ri, rj, b.radius[i], b.radius[j]);
-      const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
-      const double elastic = p_.modulus * g.area / lc;
-      const double area_rate = (g.area - c.old_area) / dt;
-      const double damping = p_.damping * std::sqrt(reduced_mass * p_.modulus) * area_rate / lc;
-      const double fn = std::max(0.0, elastic + damping);
-      const Vec2& n = g.normal;
-      const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
-      const Vec2 vt = v_rel - v_rel.dot(n) * n;
-      const double ct = p_.tangential_damping ? p_.damping * std::sqrt(reduced_mass * kt) : 0.0;
-      const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, kt, ct, p_.friction * fn, update);
-      if (update) c.old_area = g.area;
-      const Vec2 f = fn * n + ft;  // on j
-      c.force = f;
-      c.point = g.centroid;
-      c.normal = n;
-      c.torque_j = cross(rj, f);
-      c.torque_i = -cross(ri, f);
+      continue;
     }
+    const std::uint32_t i = c.i, j = c.j;
+    const Vec2 ri = g.centroid - b.position[i];
+    const Vec2 rj = g.centroid - b.position[j];
+    const double lc = overlap_area_detail::characteristic_length(ri, rj, b.radius[i], b.radius[j]);
+    const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
+    const double elastic = p_.modulus * g.area / lc;
+    const double area_rate = (g.area - c.old_area) / dt;
+    const double damping = p_.damping * std::sqrt(reduced_mass * p_.modulus) * area_rate / lc;
+    const double fn = std::max(0.0, elastic + damping);
+    const Vec2& n = g.normal;
+    const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
+    const Vec2 vt = v_rel - v_rel.dot(n) * n;
+    const double ct = p_.tangential_damping ? p_.damping * std::sqrt(reduced_mass * kt) : 0.0;
+    const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, kt, ct, p_.friction * fn, update);
+    if (update) c.old_area = g.area;
+    const Vec2 f = fn * n + ft;  // on j
+    c.force = f;
+    c.point = g.centroid;
+    c.normal = n;
+    c.torque_j = cross(rj, f);
+    c.torque_i = -cross(ri, f);
   }
 }
 
