@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Throughput sweep: heptagons and discs, N = 1k, 4.5k, 16k, 64k, 1 and 2 threads, with
-# `polydem bench` (dense settled packing; 3 timed repetitions after the warm-up). Appends to
-# bench/results/sweep-<date>.csv with the machine's core count and CPU.
+# `polydem bench` (dense settled packing, 67 rows deep from 4500 up; 3 timed repetitions after
+# the warm-up). Appends to bench/results/sweep-<date>-<commit>.csv with the peak resident memory
+# per particle, the machine's core count and CPU. 64000 takes about 25 minutes of the sweep.
 #   bench/sweep.sh [POLYDEM] [N ...]      defaults: build/polydem, 1000 4500 16000 64000
 # The best repetition's stage table of every run goes to stderr.
 set -euo pipefail
@@ -12,12 +13,12 @@ sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(1000 4500 16000 64000)
 # One file per date and commit, so that a file's rows all come from one build.
 out=bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv
-[ -f "$out" ] || echo "shape,particles,threads,steps,contacts_per_particle,particle_steps_per_second,best_particle_steps_per_second,cores,cpu" > "$out"
+[ -f "$out" ] || echo "shape,particles,threads,steps,contacts_per_particle,particle_steps_per_second,best_particle_steps_per_second,peak_bytes_per_particle,cores,cpu" > "$out"
 for shape in heptagon disc; do
   for n in "${sizes[@]}"; do
     for threads in 1 2; do
       json=$("$polydem" bench --shape "$shape" --particles "$n" --threads "$threads" --steps 1000 --repeat 3)
-      row=$(/usr/bin/python3 -c 'import json,sys; j=json.load(sys.stdin); print(",".join(str(j[k]) for k in ["shape","particles","threads","steps","contacts_per_particle","particle_steps_per_second","best_particle_steps_per_second","cores"]) + ",\"" + j["cpu"] + "\"")' <<< "$json")
+      row=$(/usr/bin/python3 -c 'import json,sys; j=json.load(sys.stdin); print(",".join(str(j[k]) for k in ["shape","particles","threads","steps","contacts_per_particle","particle_steps_per_second","best_particle_steps_per_second","peak_bytes_per_particle","cores"]) + ",\"" + j["cpu"] + "\"")' <<< "$json")
       echo "$row" | tee -a "$out"
     done
   done

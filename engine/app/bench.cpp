@@ -6,7 +6,8 @@
 // contact (a hexagonal lattice takes about 10000 steps, 0.2 s, to reach ~1.8 contacts per
 // particle), the same S steps are timed `repeat` times in a row; the JSON gives every repetition,
 // the median and the best, and the stage breakdown of the best. Case reading and packing are
-// excluded from the timings; no output is written.
+// excluded from the timings; no output is written. Memory: the peak resident size over the
+// whole run (warm-up included) less what the process held before the case was read, per particle.
 #include <algorithm>
 #include <boost/thread/thread.hpp>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 #include "builtin_plugins.hpp"
@@ -46,8 +48,8 @@ void bench_help() {
                "  --shape      heptagon (default), disc, or N-gon for 3 to 64 corners\n"
                "  --particles  N, default 4500            --threads  T, default: every core\n"
                "  --steps      S, default 1000            --warmup   W, default 10000\n"
-               "  --repeat     R, default 3               --save DIR writes the warmed-up disc packing and\n"
-               "                                          a case that times it (packing.csv, packing.case)\n";
+               "  --repeat     R, default 3               --save DIR writes the warmed-up packing and a case\n"
+               "                                          that times it (packing.csv, outlines.csv, packing.case)\n";
 }
 
 long parse_count(const std::string& option, const std::string& value, long min, long max) {
@@ -59,6 +61,13 @@ long parse_count(const std::string& option, const std::string& value, long min, 
   return n;
 }
 
+// The process's peak resident memory so far, bytes (Linux reports ru_maxrss in KiB).
+double peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) * 1024.0;
+}
+
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -67,21 +76,29 @@ std::string cpu_model() {
   return "unknown";
 }
 
-// The case text of the packing: square-ish, a floor and two walls, hexagonal rows. With
-// `saved`, the packing comes from that file instead (the case --save writes).
+// The case text of the packing: a floor and two walls, hexagonal rows; square up to 4500
+// particles, then as deep (67 rows) and wider. A deeper column settles slower: a square of 16000
+// heptagons was still ringing after the 10000 warm-up steps (0.82 contacts per particle against
+// 1.9), so at a fixed depth every N is timed in the same settled state. With `saved`, the packing
+// comes from the files --save wrote in that directory instead.
 std::string packing_case(const std::string& shape, long particles, int corners, const std::string& saved = "") {
   const double r = 0.005;
-  const long per_row = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(particles)))));
+  constexpr long kMaxRows = 67;
+  const long per_row = std::max({1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(particles)))),
+                                 (particles + kMaxRows - 1) / kMaxRows});
   const long rows = (particles + per_row - 1) / per_row;
   const double width = (static_cast<double>(per_row) + 0.5) * 2 * r;
-  // A spare row: at some N (16000) the lattice holds one particle less in every other row.
+  // A spare row: fill_region's hexagonal pitch is 2 r (1 + 1e-9), so that rounding never makes
+  // neighbours touch, and a row shifted by half a pitch then holds per_row - 1 in this width.
+  // Where rows * per_row leaves no slack for that (N = 16000), the spare row takes the rest.
   const double height = (static_cast<double>(rows) + 2) * std::sqrt(3.0) * r + 2 * r;
   const bool disc = shape == "disc";
   std::ostringstream c;
   c << "timestep " << (disc ? "5e-5" : "2e-5") << "\ngravity 0 -9.81\n"
     << "boundary box xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height + 0.1) << "\n";
   if (!saved.empty()) {
-    c << "source file path " << saved;
+    c << "source file path " << saved << "/packing.csv";
+    if (!disc) c << " outlines " << saved << "/outlines.csv";
   } else {
     c << "source fill_region xlo 0 xhi " << exact(width) << " ylo 0 yhi " << exact(height) << " count " << particles
       << " pattern hexagonal radii " << (disc ? "0.0045,0.005" : "0.005") << " seed 1";
@@ -95,17 +112,32 @@ std::string packing_case(const std::string& shape, long particles, int corners, 
   return c.str();
 }
 
-// The packing after its warm-up, as `source file` reads it, and a case that times it: what
-// bench/vs_peers exports to the other codes, so that every code starts from the same state.
+// The packing after its warm-up, as `source file` reads it (polygons with their outlines), and
+// a case that times it: what bench/vs_peers exports to the other codes, so that every code
+// starts from the same state.
 void save_packing(const World& w, const std::string& dir, const std::string& case_text) {
   make_directories(dir);
   const ParticleStore& b = w.bodies;
+  const std::vector<std::size_t> order = mobile_in_id_order(b);
   write_file_atomically(dir + "/packing.csv", [&](std::ostream& out) {
-    out << "x,y,vx,vy,omega,radius,density\n";
-    for (std::size_t i : mobile_in_id_order(b))
-      out << exact(b.position[i].x()) << ',' << exact(b.position[i].y()) << ',' << exact(b.velocity[i].x()) << ','
-          << exact(b.velocity[i].y()) << ',' << exact(b.omega[i]) << ',' << exact(b.radius[i]) << ','
-          << exact(b.mass[i] / w.shapes[b.shape[i]].area) << '\n';
+    out << "id,x,y,angle,vx,vy,omega,radius,corners,density\n";
+    for (std::size_t i : order) {
+      const Shape& s = w.shapes[b.shape[i]];
+      out << b.id[i] << ',' << exact(b.position[i].x()) << ',' << exact(b.position[i].y()) << ',' << exact(b.angle[i])
+          << ',' << exact(b.velocity[i].x()) << ',' << exact(b.velocity[i].y()) << ',' << exact(b.omega[i]) << ','
+          << exact(b.radius[i]) << ',' << s.vertices.size() << ',' << exact(b.mass[i] / s.area) << '\n';
+    }
+  });
+  write_file_atomically(dir + "/outlines.csv", [&](std::ostream& out) {
+    out << "id,k,x,y\n";
+    for (std::size_t i : order) {
+      const Shape& s = w.shapes[b.shape[i]];
+      const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
+      for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+        const Vec2 p = b.position[i] + rotate(s.vertices[k], c, sn);
+        out << b.id[i] << ',' << k << ',' << exact(p.x()) << ',' << exact(p.y()) << '\n';
+      }
+    }
   });
   write_file_atomically(dir + "/packing.case", [&](std::ostream& out) {
     out << "# polydem bench --save: the settled packing, timed from here (bench/vs_peers runs it everywhere)\n"
@@ -146,6 +178,9 @@ int bench_command(int argc, char** argv) {
     corners = static_cast<int>(parse_count("--shape", shape.substr(0, dash), 3, kMaxPolygonCorners));
   }
 
+  // What the program holds before any particle exists (code, libraries, the registry), so that
+  // the peak minus this is what the particles cost.
+  const double baseline_bytes = peak_resident_bytes();
   Registry registry;
   register_builtin_plugins(registry);
   ThreadPoolTaskSystem tasks(threads);
@@ -153,11 +188,8 @@ int bench_command(int argc, char** argv) {
   CaseScript script = read_case_text(packing_case(shape, particles, corners), "bench", {}, registry);
   sim.execute(script, nullptr);
   sim.run(warmup, warmup, nullptr);
-  if (!save.empty()) {
-    if (shape != "disc") bench_usage("--save writes discs only (a saved file holds no polygon corners)");
-    save_packing(sim.world(), save, packing_case(shape, particles, corners, save + "/packing.csv") +
-                                        "run " + std::to_string(steps) + "\n");
-  }
+  if (!save.empty())
+    save_packing(sim.world(), save, packing_case(shape, particles, corners, save) + "run " + std::to_string(steps) + "\n");
 
   struct Timing {
     double wall;
@@ -187,6 +219,8 @@ int bench_command(int argc, char** argv) {
   for (const Contact& c : sim.world().contacts.records()) contacts += c.touching;
   const double n = static_cast<double>(sim.world().bodies.mobile_count());
 
+  const double peak_bytes = peak_resident_bytes();
+
   std::ostringstream out;
   out << "{\n  \"shape\": " << json_string(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
       << ",\n  \"threads\": " << threads << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
@@ -197,6 +231,9 @@ int bench_command(int argc, char** argv) {
       << ",\n  \"wall_seconds\": [";
   for (std::size_t k = 0; k < timings.size(); ++k) out << (k ? ", " : "") << exact(timings[k].wall);
   out << "],\n  \"median_wall_seconds\": " << exact(median) << ",\n  \"best_wall_seconds\": " << exact(best->wall)
+      << ",\n  \"peak_resident_bytes\": " << exact(peak_bytes)
+      << ",\n  \"baseline_resident_bytes\": " << exact(baseline_bytes)
+      << ",\n  \"peak_bytes_per_particle\": " << exact((peak_bytes - baseline_bytes) / n)
       << ",\n  \"stage_seconds\": {";
   for (std::size_t k = 0; k < kStageParts; ++k)
     out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": " << exact(best->stages.seconds(k));

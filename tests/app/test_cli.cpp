@@ -145,10 +145,25 @@ TEST(Cli, BenchPrintsItsJson) {
   Result r = polydem("bench --shape 5-gon --particles 200 --steps 20 --warmup 50 --repeat 2 --threads 2");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* key : {"\"shape\": \"5-gon\"", "\"particles\": 200", "\"threads\": 2", "\"steps\": 20",
-                          "\"particle_steps_per_second\"", "\"contacts\"", "\"stage_seconds\"", "\"cores\""})
+                          "\"particle_steps_per_second\"", "\"contacts\"", "\"stage_seconds\"", "\"cores\"",
+                          "\"peak_bytes_per_particle\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
   EXPECT_EQ(polydem("bench --shape cube").status, 2);
   EXPECT_EQ(polydem("bench --particles 1").status, 2);
+}
+
+TEST(Cli, BenchSavesAPolygonPackingThatRunsAgain) {
+  // What bench/vs_peers --shape heptagon relies on: the warmed-up heptagons, outlines and all,
+  // written as a case that polydem runs (and exports) again.
+  const std::string dir = test::temp_dir("cli_bench_save");
+  Result r = polydem("bench --shape heptagon --particles 150 --steps 5 --warmup 30 --repeat 1 --save " + dir + "/p");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string outlines = slurp(dir + "/p/outlines.csv");
+  EXPECT_EQ(std::count(outlines.begin(), outlines.end(), '\n'), 1 + 150 * 7);
+  Result again = polydem("run " + dir + "/p/packing.case --quiet --out " + dir + "/out");
+  ASSERT_EQ(again.status, 0) << again.output;
+  const std::string final_csv = slurp(dir + "/out/final.csv");
+  EXPECT_EQ(std::count(final_csv.begin(), final_csv.end(), '\n'), 151);
 }
 
 }  // namespace

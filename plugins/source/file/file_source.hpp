@@ -1,9 +1,11 @@
 #pragma once
-// source file: places discs listed in a CSV file once, when its line is executed: a packing saved
-// by `polydem bench --save`, a run's particles.csv or final state, or one made elsewhere. The
-// header names the columns; x, y and radius are required, vx, vy, omega, angle and density are
-// optional (density: else the `density` key). A column `corners` above zero marks a polygon,
-// whose corners the file does not hold: refused, rather than run as a disc.
+// source file: places the particles listed in a CSV file once, when its line is executed: a
+// packing saved by `polydem bench --save`, a run's particles.csv, or one made elsewhere. The
+// header names the columns; x and y are required, radius for discs; vx, vy, omega, angle and
+// density are optional (density: else the `density` key). A row whose `corners` is above zero
+// is a polygon: its corners come from the `outlines` file (id,k,x,y in the world, as
+// particles_csv writes outlines.csv), matched by the `id` column; without one it is refused
+// rather than run as a disc.
 #include <string>
 
 #include "core/stages.hpp"
@@ -13,6 +15,7 @@ namespace polydem {
 
 struct FileSourceParameters {
   std::string path;
+  std::string outlines;  // empty: discs only
   double density = 2500;
 };
 
