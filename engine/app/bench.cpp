@@ -3,8 +3,10 @@
 // A dense hexagonal packing of N particles in a box under gravity, the same stages as the heap
 // cases (polygons: sweep_and_prune, closest_feature, overlap_area, gear 3; discs: hooke and
 // velocity_verlet as the peer codes use). After a warm-up in which the packing settles into
-// contact (a hexagonal lattice takes about 10000 steps, 0.2 s, to reach ~1.8 contacts per
-// particle), the same S steps are timed `repeat` times in a row; the JSON gives every repetition,
+// contact (0.5 s of simulated time by default: 67 rows of heptagons ring until about 0.35 s and
+// then hold ~1.95 contacts per particle), the same S steps are timed `repeat` times in a row;
+// `--save` keeps the warmed-up packing and `--from` times it again without the warm-up (a
+// 64000-heptagon warm-up is ten minutes). The JSON gives every repetition,
 // the median and the best, and the stage breakdown of the best. Case reading and packing are
 // excluded from the timings; no output is written. Memory: the peak resident size over the
 // whole run (warm-up included) less what the process held before the case was read, per particle.
@@ -33,7 +35,7 @@ namespace {
 
 constexpr const char* kBenchUsage =
     "usage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
-    " [--warmup W] [--repeat R] [--save DIR]\n";
+    " [--warmup W] [--repeat R] [--save DIR | --from DIR]\n";
 
 [[noreturn]] void bench_usage(const std::string& message) {
   std::cerr << "polydem bench: " << message << "\n" << kBenchUsage;
@@ -47,9 +49,11 @@ void bench_help() {
                "seconds per stage; the best repetition's stage table goes to stderr.\n"
                "  --shape      heptagon (default), disc, or N-gon for 3 to 64 corners\n"
                "  --particles  N, default 4500            --threads  T, default: every core\n"
-               "  --steps      S, default 1000            --warmup   W, default 10000\n"
+               "  --steps      S, default 1000            --warmup   W, default 0.5 s simulated (discs 10000\n"
+               "                                          steps, polygons 25000), 1000 with --from\n"
                "  --repeat     R, default 3               --save DIR writes the warmed-up packing and a case\n"
-               "                                          that times it (packing.csv, outlines.csv, packing.case)\n";
+               "                                          that times it (packing.csv, outlines.csv, packing.case)\n"
+               "  --from DIR   starts from the packing --save wrote (shape and N come from DIR/bench.txt)\n";
 }
 
 long parse_count(const std::string& option, const std::string& value, long min, long max) {
@@ -149,8 +153,9 @@ void save_packing(const World& w, const std::string& dir, const std::string& cas
 
 int bench_command(int argc, char** argv) {
   std::string shape = "heptagon";
-  long particles = 4500, steps = 1000, warmup = 10000, repeat = 3;
+  long particles = 4500, steps = 1000, warmup = -1, repeat = 3;  // warmup -1: the default below
   std::string save;  // where to write the warmed-up packing and the case that times it
+  std::string from;  // a packing --save wrote, timed again
   unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -169,7 +174,17 @@ int bench_command(int argc, char** argv) {
     else if (a == "--warmup") warmup = parse_count(a, value(), 0, 100000000);
     else if (a == "--repeat") repeat = parse_count(a, value(), 1, 1000);
     else if (a == "--save") save = value();
+    else if (a == "--from") from = value();
     else bench_usage("unknown option '" + a + "'");
+  }
+  if (!from.empty()) {
+    // The packing's own shape and count, so that the box around it is the one it settled in.
+    std::ifstream in(from + "/bench.txt");
+    std::string key_shape, key_particles;
+    if (!(in >> key_shape >> shape >> key_particles >> particles) || key_shape != "shape" ||
+        key_particles != "particles")
+      bench_usage("--from " + from + ": no packing there (" + from + "/bench.txt, written by --save, is missing or unreadable)");
+    if (!save.empty()) bench_usage("--from and --save: the packing is saved already");
   }
   int corners = 7;
   if (shape != "disc" && shape != "heptagon") {
@@ -185,11 +200,17 @@ int bench_command(int argc, char** argv) {
   register_builtin_plugins(registry);
   ThreadPoolTaskSystem tasks(threads);
   Simulation sim(registry, tasks);
-  CaseScript script = read_case_text(packing_case(shape, particles, corners), "bench", {}, registry);
+  CaseScript script = read_case_text(packing_case(shape, particles, corners, from), "bench", {}, registry);
   sim.execute(script, nullptr);
+  // A loaded packing only needs its Gear derivatives back and the loading's transient gone.
+  if (warmup < 0) warmup = !from.empty() ? 1000 : static_cast<long>(std::lround(0.5 / sim.world().dt));
   sim.run(warmup, warmup, nullptr);
-  if (!save.empty())
+  if (!save.empty()) {
     save_packing(sim.world(), save, packing_case(shape, particles, corners, save) + "run " + std::to_string(steps) + "\n");
+    write_file_atomically(save + "/bench.txt", [&](std::ostream& out) {
+      out << "shape " << shape << "\nparticles " << particles << '\n';
+    });
+  }
 
   struct Timing {
     double wall;
@@ -224,6 +245,7 @@ int bench_command(int argc, char** argv) {
   std::ostringstream out;
   out << "{\n  \"shape\": " << json_string(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
       << ",\n  \"threads\": " << threads << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
+      << ",\n  \"from\": " << json_string(from)
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
       << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)
       << ",\n  \"particle_steps_per_second\": " << exact(n * steps / median)

@@ -4,6 +4,7 @@
 // (tangential spring, last overlap area, closest features) survives. Records are kept sorted by
 // (i, j): that order is canonical, so every sum over contacts is the same for any thread count,
 // and carrying history over is one linear merge of two sorted lists per step.
+#include <cstddef>
 #include <vector>
 
 #include "types.hpp"
@@ -18,22 +19,29 @@ struct Pair {
 
 using PairList = std::vector<Pair>;
 
-struct Contact {
+// One cache line holds what the per-body sum reads (the pair, whether it touches, the force and
+// the torques): that sum visits a body's contacts in no memory order, and a record split over
+// two lines cost it twice the misses (a quarter of a 16000-disc step). Hence the 64-byte
+// alignment, which pads the record from 120 to 128 bytes.
+struct alignas(64) Contact {
   std::uint32_t i = 0, j = 0;
   // Written by the narrowphase.
   bool touching = false;
-  double distance = 0;  // surface gap; negative when the bodies overlap
-  Vec2 normal{0, 0};    // unit, pointing from body i to body j
-  Vec2 point{0, 0};     // where the contact force acts
-  std::int32_t feature_i = -1, feature_j = -1;  // closest features, the warm start
-  // History, kept while the pair stays a candidate.
-  Vec2 tangential_spring{0, 0};
-  double old_area = 0;
   // Written by the force law: the force body i exerts on body j (j exerts the opposite on i),
   // and the torque each body receives.
   Vec2 force{0, 0};
   double torque_i = 0, torque_j = 0;
+  // Written by the narrowphase.
+  double distance = 0;  // surface gap; negative when the bodies overlap
+  std::int32_t feature_i = -1, feature_j = -1;  // closest features, the warm start
+  Vec2 normal{0, 0};    // unit, pointing from body i to body j
+  Vec2 point{0, 0};     // where the contact force acts
+  // History, kept while the pair stays a candidate.
+  Vec2 tangential_spring{0, 0};
+  double old_area = 0;
 };
+static_assert(sizeof(Contact) == 128 && offsetof(Contact, torque_j) + sizeof(double) <= 64,
+              "the per-body sum's fields must share the record's first cache line");
 
 class ContactTable {
  public:

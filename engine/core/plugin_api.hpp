@@ -11,7 +11,8 @@
 namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 3;  // 2: Stage::save_state / load_state; 3: ranged stages
+inline constexpr int kPluginAbiVersion = 4;  // 2: Stage::save_state / load_state; 3: ranged stages;
+                                            // 4: Contact laid out for the per-body sum
 
 extern "C" {
 struct PluginLibrary {
