@@ -32,7 +32,8 @@ struct alignas(64) Contact {
   Vec2 force{0, 0};
   double torque_i = 0, torque_j = 0;
   // Written by the narrowphase.
-  double distance = 0;  // surface gap; negative when the bodies overlap
+  double distance = 0;  // surface gap; negative when the bodies overlap (separated polygon
+                        // pairs: closest_feature may hold a lower bound, see contact_detection.hpp)
   std::int32_t feature_i = -1, feature_j = -1;  // closest features, the warm start
   Vec2 normal{0, 0};    // unit, pointing from body i to body j
   Vec2 point{0, 0};     // where the contact force acts

@@ -1,6 +1,7 @@
 #include "posed_corners.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "stages.hpp"
 #include "world.hpp"
@@ -16,7 +17,13 @@ std::uint64_t PosedCorners::prepare(const World& world) {
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(world.shapes[b.shape[i]].vertices.size());
     corners_.resize(offset_.back());
     boxes_.resize(b.size());
+    last_position_.resize(b.size());
+    last_angle_.resize(b.size());
+    motion_.resize(b.size());
     laid_out_for_ = b.layout_version();
+    fresh_ = true;
+  } else {
+    fresh_ = false;
   }
   return laid_out_for_;
 }
@@ -32,6 +39,10 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
   for (std::size_t i = begin; i < end; ++i) {
     const Shape& shape = world.shapes[b.shape[i]];
     const Vec2& x = b.position[i];
+    motion_[i] = fresh_ ? std::numeric_limits<double>::infinity()
+                        : (x - last_position_[i]).norm() + shape.radius * std::abs(b.angle[i] - last_angle_[i]);
+    last_position_[i] = x;
+    last_angle_[i] = b.angle[i];
     if (shape.vertices.empty()) {
       const Vec2 r(shape.radius, shape.radius);
       boxes_[i] = {x - r, x + r};

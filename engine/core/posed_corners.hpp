@@ -25,11 +25,20 @@ class PosedCorners {
   // One box per body, in store order: tight around the corners of a polygon (so a long floor
   // slab does not get a box as tall as it is wide).
   const std::vector<Box>& boxes() const { return boxes_; }
+  // How far any point of the body can have moved since the pose before this one:
+  // |x - x_before| + R |angle - angle_before|, R the bounding radius (a chord is no longer than
+  // its arc). Infinite after a change of layout, when there is no pose before to compare with.
+  // Lets a narrowphase keep a separated pair apart without measuring it (the gap it had,
+  // less both bodies' motion, is still a gap).
+  double motion(std::size_t body) const { return motion_[body]; }
 
  private:
   std::vector<std::uint32_t> offset_;
   std::vector<Vec2> corners_;
   std::vector<Box> boxes_;
+  std::vector<Vec2> last_position_;
+  std::vector<double> last_angle_, motion_;
+  bool fresh_ = true;  // the layout is new: no pose before this one
   std::uint64_t laid_out_for_ = ~0ull;  // the store's layout version the offsets were built for
 };
 

@@ -135,20 +135,30 @@ PolygonDistance closest_feature_distance(const PolygonView& a, const PolygonView
   int count = 1;
   s[0] = {a.corners[hint_a] - b.corners[hint_b], hint_a, hint_b};
   Vec2 v = s[0].w;
+  // The largest |w|^2 met: v is known to about 1e-16 of that size, not of its own. A small
+  // polygon grazing a 1.2 m floor slab put the origin 3e-11 m from a simplex edge 1.2 m long,
+  // and the rounding of v then pointed the search away from the corner that was 1e-6 m deep.
+  double scale2 = v.squaredNorm();
   bool converged = false;
   for (int iteration = 0; iteration < 64 && !converged; ++iteration) {
     const double vv = v.squaredNorm();
-    if (vv == 0) break;  // the origin is on the simplex: decided below by separating axes
+    // The origin on the simplex, or too near it (1e-10 of the size) for v to say which side it
+    // is on: decided below by separating axes.
+    if (vv <= 1e-20 * scale2) break;
     const int ia = support(a, -v, s[count - 1].ia);
     const int ib = support(b, v, s[count - 1].ib);
     const Point w{a.corners[ia] - b.corners[ib], ia, ib};
-    bool seen = false;
-    for (int k = 0; k < count; ++k) seen = seen || (s[k].ia == ia && s[k].ib == ib);
-    // No new point, or none that gets closer: v is the closest point of the difference.
-    if (seen || vv - v.dot(w.w) <= 1e-14 * vv) {
+    scale2 = std::max(scale2, w.w.squaredNorm());
+    // None that gets closer: v is the closest point of the difference.
+    if (vv - v.dot(w.w) <= 1e-14 * vv) {
       converged = true;
       break;
     }
+    // A point already held, yet one that gets closer: only rounding in v does that. The
+    // search cannot go on from it; separating axes decide.
+    bool seen = false;
+    for (int k = 0; k < count; ++k) seen = seen || (s[k].ia == ia && s[k].ib == ib);
+    if (seen) break;
     s[count++] = w;
     if (count == 2) {
       v = reduce_segment(s, count);
@@ -184,8 +194,8 @@ PolygonDistance closest_feature_distance(const PolygonView& a, const PolygonView
     count = keep_count;
   }
   if (!converged) {
-    // The origin on the difference's boundary (touching), or no convergence: the reference
-    // decides. Rare, so its cost does not matter.
+    // The origin on or next to the simplex (touching, grazing), or no convergence: the
+    // reference decides. Rare, so its cost does not matter.
     PolygonDistance r = exhaustive_distance(a, b);
     return r;
   }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "geom/polygon_distance.hpp"
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
 
@@ -56,6 +57,29 @@ TEST(HeptagonsInBox, SkinChangesNothingButTheWork) {
   for (const char* skin : {"0.0005", "0.005"})
     EXPECT_EQ(run({}, 1, with_skin(skin)).hash, exact.hash) << "skin " << skin;
   EXPECT_EQ(run({}, 2, with_skin("0.002")).hash, exact.hash) << "skin, 2 threads";
+}
+
+TEST(HeptagonsInBox, BoundedGapsNeverHideAContact) {
+  // closest_feature does not measure a pair whose last gap exceeds both bodies' motion since; it
+  // keeps the gap less the motion. Checked every step of a settling pile against the exhaustive
+  // reference: every pair it calls apart is apart, by at least the gap it holds.
+  const std::string dir = test::temp_dir("bounded_gaps");
+  auto r = test::run_case(case_text(), 1, dir, {{"count", "150"}, {"fill_top", "0.2"}, {"steps", "3000"}},
+                          "heptagons_in_box.case");
+  const World& w = r->world();
+  std::size_t bounded = 0, measured_apart = 0;
+  for (int step = 0; step < 1500; ++step) {
+    r->sim->run(1, 1, nullptr);
+    for (const Contact& c : w.contacts.records()) {
+      if (c.touching || w.corners.count(c.i) == 0 || w.corners.count(c.j) == 0) continue;
+      const PolygonDistance exact =
+          exhaustive_distance({w.corners.of(c.i), w.corners.count(c.i)}, {w.corners.of(c.j), w.corners.count(c.j)});
+      ASSERT_FALSE(exact.overlap) << "step " << w.step << ": pair " << c.i << "-" << c.j << " overlaps, called apart";
+      ASSERT_LE(c.distance, exact.distance) << "step " << w.step << ": pair " << c.i << "-" << c.j;
+      (c.distance < exact.distance ? bounded : measured_apart)++;
+    }
+  }
+  EXPECT_GT(bounded, 10 * measured_apart) << "most separated pairs keep a bound rather than being measured";
 }
 
 TEST(HeptagonsInBox, SameBitsForOneTwoAndFourThreads) {

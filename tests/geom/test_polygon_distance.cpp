@@ -115,5 +115,42 @@ TEST(PolygonDistance, WarmStartFollowsSmallMotions) {
   }
 }
 
+// A floor slab (a long thin rectangle) and small heptagons whose lowest corner is a nanometre to
+// ten micrometres below or above its top: the origin of the Minkowski difference then lies
+// within ~1e-10 of its size from a long simplex edge. The first case is one a 120-heptagon pour
+// (cases/heap_small.case) met: the search stopped on the wrong side and called a corner 1e-6 m
+// deep a gap of 5e-7 m, for one step.
+TEST(PolygonDistance, SmallPolygonGrazingALongSlab) {
+  const Posed slab{{{-0.62, -0.02}, {0.62, -0.02}, {0.62, 0}, {-0.62, 0}}};
+  const Posed heptagon{{{0.21523773756867859, 0.0065729079151480938},
+                        {0.213831807230798, 0.0023642115509135741},
+                        {0.21560640937649833, 5.0726836097999065e-07},
+                        {0.21977421183524262, -1.0533006926270391e-06},
+                        {0.22163838141323866, 0.0027637599247426082},
+                        {0.22089342512809046, 0.0058115635674394917},
+                        {0.21836719119447046, 0.0073565460469114542}}};
+  expect_twins_agree(slab, heptagon, 3, 3, "the pour's case");
+  EXPECT_TRUE(closest_feature_distance(slab.view(), heptagon.view(), 3, 3).overlap);
+
+  Rng rng(7);
+  int overlapping = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double half = rng.uniform(0.05, 2), thick = rng.uniform(0.005, 0.05);
+    const Posed floor{{{-half, -thick}, {half, -thick}, {half, 0}, {-half, 0}}};
+    const auto local = roundish_polygon_corners(7, 0.005, rng.uniform(0.7, 1), rng.uniform(0, 0.5), rng);
+    Posed small = place(local, Vec2(rng.uniform(-half + 0.01, half - 0.01), 0), rng.uniform(0, 6.3));
+    double lowest = small.corners[0].y();
+    for (const Vec2& c : small.corners) lowest = std::min(lowest, c.y());
+    const double depth = (rng.uniform() < 0.5 ? -1 : 1) * std::pow(10.0, rng.uniform(-9, -5));
+    for (Vec2& c : small.corners) c.y() += depth - lowest;  // lowest corner at `depth` above the top
+    const int ha = static_cast<int>(rng.uniform() * 4), hb = static_cast<int>(rng.uniform() * 7);
+    const std::string what = "grazing pair " + std::to_string(k) + " depth " + std::to_string(depth);
+    if (rng.uniform() < 0.5) expect_twins_agree(floor, small, ha, hb, what);
+    else expect_twins_agree(small, floor, hb, ha, what);
+    overlapping += depth < 0;
+  }
+  EXPECT_GT(overlapping, 5000);
+}
+
 }  // namespace
 }  // namespace polydem

@@ -9,9 +9,26 @@
 
 namespace polydem {
 
-// PolygonPair: PolygonDistance(const PolygonView& i, const PolygonView& j, const Contact& c)
+// A polygon pair that was apart by a gap larger than both bodies' motion since is apart still
+// (posed_corners.hpp): its record keeps the gap less that motion, a lower bound, and is measured
+// again once the bound no longer proves anything. Most candidate pairs in a packing are apart
+// by far more than a step's motion, so most steps measure only the pairs that touch or nearly
+// do. The margin, a billionth of the radii, is many orders above the rounding of posed corners
+// and many below any gap that matters, so the verdict is the one measuring would give.
+inline bool still_apart(const World& world, Contact& c, const Shape& si, const Shape& sj) {
+  if (c.touching || !(c.distance > 0)) return false;
+  const double moved = world.corners.motion(c.i) + world.corners.motion(c.j) + 1e-9 * (si.radius + sj.radius);
+  if (!(c.distance > moved)) return false;
+  c.distance -= moved;
+  return true;
+}
+
+// PolygonPair: PolygonDistance(const PolygonView& i, const PolygonView& j, const Contact& c).
+// With `bound_gaps`, pairs still_apart() are not measured (separated pairs then hold a lower
+// bound of their gap, and their point and normal from when they were last measured).
 template <class PolygonPair>
-void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPair polygon_pair) {
+void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPair polygon_pair,
+                     bool bound_gaps = false) {
   std::vector<Contact>& records = world.contacts.records();
   const ParticleStore& b = world.bodies;
   for (std::size_t k = begin; k < end; ++k) {
@@ -19,6 +36,7 @@ void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPa
     const Shape& si = world.shapes[b.shape[c.i]];
     const Shape& sj = world.shapes[b.shape[c.j]];
     if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
+      if (bound_gaps && still_apart(world, c, si, sj)) continue;
       const PolygonView pi{world.corners.of(c.i), world.corners.count(c.i)};
       const PolygonView pj{world.corners.of(c.j), world.corners.count(c.j)};
       const PolygonDistance d = polygon_pair(pi, pj, c);
