@@ -124,7 +124,30 @@ def checks(per_code, polydem_dirs, models, case, tolerance):
         worst = max([worst] + [abs(a - r["p"]) / scale for a, r in zip(p, probe)] + [float(len(p) != len(probe))])
     results.append({"case": case, "code": "polydem", "metric": "shared_binning_vs_probe", "value": worst,
                     "reference": 0.0, "tolerance": 1e-12, "pass": bool(worst <= 1e-12)})
+    # The peers run the exported plan, which assumes every first placement try succeeds. If the
+    # source found its spot taken and tried again, its random stream moved on, and every later
+    # particle polydem poured differs from the peers' (size, place): the codes ran different heaps.
+    mismatched = 0
+    for run_dir, model in zip(polydem_dirs, models):
+        first = pour_mismatch(run_dir, model)
+        mismatched += first is not None
+    results.append({"case": case, "code": "polydem", "metric": "runs_pouring_other_particles_than_exported",
+                    "value": mismatched, "reference": 0, "tolerance": 0, "pass": mismatched == 0})
     return results
+
+
+def pour_mismatch(run_dir, model):
+    """The first particle id whose radius or insertion step in polydem's run differs from the
+    exported model's, or None when the run poured exactly the plan."""
+    planned = {p["id"]: p for p in model["particles"]}
+    dt = model["timestep"]
+    for r in sorted(read_csv(run_dir / "raw" / "particles.csv"), key=lambda r: r["id"]):
+        p = planned.get(int(r["id"]) + 1)
+        # pour_time is the clock when the source placed it, the start of the model's step - 1
+        if p is None or abs(r["radius"] - p["radius"]) > 1e-12 * p["radius"] or \
+                round(r["pour_time"] / dt) + 1 != p["step"]:
+            return int(r["id"]) + 1
+    return None
 
 
 def plot(out, per_code, title, name):
