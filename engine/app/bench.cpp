@@ -132,17 +132,7 @@ void save_packing(const World& w, const std::string& dir, const std::string& cas
           << exact(b.radius[i]) << ',' << s.vertices.size() << ',' << exact(b.mass[i] / s.area) << '\n';
     }
   });
-  write_file_atomically(dir + "/outlines.csv", [&](std::ostream& out) {
-    out << "id,k,x,y\n";
-    for (std::size_t i : order) {
-      const Shape& s = w.shapes[b.shape[i]];
-      const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
-      for (std::size_t k = 0; k < s.vertices.size(); ++k) {
-        const Vec2 p = b.position[i] + rotate(s.vertices[k], c, sn);
-        out << b.id[i] << ',' << k << ',' << exact(p.x()) << ',' << exact(p.y()) << '\n';
-      }
-    }
-  });
+  write_file_atomically(dir + "/outlines.csv", [&](std::ostream& out) { write_outlines_csv(out, w, order); });
   write_file_atomically(dir + "/packing.case", [&](std::ostream& out) {
     out << "# polydem bench --save: the settled packing, timed from here (bench/vs_peers runs it everywhere)\n"
         << case_text;

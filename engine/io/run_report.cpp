@@ -19,6 +19,18 @@ std::vector<std::size_t> mobile_in_id_order(const ParticleStore& b) {
   return order;
 }
 
+void write_outlines_csv(std::ostream& out, const World& w, const std::vector<std::size_t>& order) {
+  const ParticleStore& b = w.bodies;
+  out << "id,k,x,y\n";
+  for (std::size_t i : order) {
+    const Shape& s = w.shapes[b.shape[i]];
+    const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
+    for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+      const Vec2 p = b.position[i] + rotate(s.vertices[k], c, sn);
+      out << b.id[i] << ',' << k << ',' << exact(p.x()) << ',' << exact(p.y()) << '\n';
+    }
+  }
+}
 
 std::uint64_t state_hash(const ParticleStore& b) {
   std::uint64_t h = 0xcbf29ce484222325ull;

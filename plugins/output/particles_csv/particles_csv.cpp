@@ -32,17 +32,8 @@ void ParticlesCsv::write(const World& w, const std::string& suffix) const {
           << static_cast<int>(b.size_class[i]) << '\n';
     }
   });
-  write_file_atomically(w.output_dir + "/outlines" + suffix + ".csv", [&](std::ostream& out) {
-    out << "id,k,x,y\n";
-    for (std::size_t i : order) {
-      const Shape& s = w.shapes[b.shape[i]];
-      const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
-      for (std::size_t k = 0; k < s.vertices.size(); ++k) {
-        const Vec2 p = b.position[i] + rotate(s.vertices[k], c, sn);
-        out << b.id[i] << ',' << k << ',' << exact(p.x()) << ',' << exact(p.y()) << '\n';
-      }
-    }
-  });
+  write_file_atomically(w.output_dir + "/outlines" + suffix + ".csv",
+                        [&](std::ostream& out) { write_outlines_csv(out, w, order); });
 }
 
 }  // namespace polydem
