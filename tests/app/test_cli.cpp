@@ -164,6 +164,14 @@ TEST(Cli, BenchSavesAPolygonPackingThatRunsAgain) {
   ASSERT_EQ(again.status, 0) << again.output;
   const std::string final_csv = slurp(dir + "/out/final.csv");
   EXPECT_EQ(std::count(final_csv.begin(), final_csv.end(), '\n'), 151);
+  // --from times the saved packing again, its shape and count taken from the save.
+  Result timed = polydem("bench --from " + dir + "/p --steps 5 --warmup 5 --repeat 1");
+  ASSERT_EQ(timed.status, 0) << timed.output;
+  for (const char* key : {"\"shape\": \"heptagon\"", "\"particles\": 150", "\"warmup\": 5"})
+    EXPECT_NE(timed.output.find(key), std::string::npos) << key << "\n" << timed.output;
+  Result missing = polydem("bench --from " + dir + "/nothing");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("no packing there"), std::string::npos) << missing.output;
 }
 
 }  // namespace
