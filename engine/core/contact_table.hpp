@@ -20,9 +20,10 @@ struct Pair {
 using PairList = std::vector<Pair>;
 
 // One cache line holds what the per-body sum reads (the pair, whether it touches, the force and
-// the torques): that sum visits a body's contacts in no memory order, and a record split over
-// two lines cost it twice the misses (a quarter of a 16000-disc step). Hence the 64-byte
-// alignment, which pads the record from 120 to 128 bytes.
+// the torques), so that the sum, which visits a body's contacts in no memory order, touches one
+// line per contact rather than two. Hence the 64-byte alignment, which pads the record from 120
+// to 128 bytes. Measured: 2-4% on 1000-4500 discs, nothing at 16000 (there the sum, a quarter of
+// the step, waits on memory either way).
 struct alignas(64) Contact {
   std::uint32_t i = 0, j = 0;
   // Written by the narrowphase.
