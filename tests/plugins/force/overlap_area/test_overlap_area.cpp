@@ -98,6 +98,31 @@ TEST(OverlapArea, SideBySideSquaresPushApartAlongTheLine) {
   EXPECT_NEAR(g.normal.dot(Vec2(0.8, 0.1).normalized()), 1.0, 1e-14);
 }
 
+// The shortcuts of clip_overlap: a polygon inside every line of the other is the overlap itself,
+// corner for corner; one wholly beyond a line has none; and a line that only grazes a's
+// bounding circle from outside still cuts (the circle test may skip only lines that cannot).
+TEST(OverlapArea, InsideOutsideAndGrazingLines) {
+  const Posed big{{{-2, -2}, {2, -2}, {2, 2}, {-2, 2}}};
+  const Posed small = place({{0.3, 0}, {0, 0.3}, {-0.3, 0}, {0, -0.3}}, Vec2(0.5, -0.4), 0.3);
+  OverlapPolygon p;
+  clip_overlap(small.view(), big.view(), p);
+  ASSERT_EQ(p.count, 4);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(p.corners[k], small.corners[k]);
+    EXPECT_EQ(p.kind[k], OverlapCorner::A);
+  }
+  const Posed beyond = place({{0.3, 0}, {0, 0.3}, {-0.3, 0}, {0, -0.3}}, Vec2(2.31, 0), 0);
+  clip_overlap(beyond.view(), big.view(), p);
+  EXPECT_LT(p.count, 3);
+  // A corner of the diamond 1e-6 inside the square's right face: its bounding circle reaches past
+  // that face, so the face must cut, leaving a sliver triangle of area depth^2.
+  const Posed poking = place({{0.3, 0}, {0, 0.3}, {-0.3, 0}, {0, -0.3}}, Vec2(2.3 - 1e-6, 0), 0);
+  clip_overlap(poking.view(), big.view(), p);
+  const OverlapGeometry g = overlap_geometry(p, Vec2(1, 0));
+  EXPECT_NEAR(g.area, 1e-12, 1e-16);
+  EXPECT_NEAR(g.area, cgal_overlap_area(poking.view(), big.view()), 1e-18);
+}
+
 // Heptagons falling into a box: the clipped and the exact twin give the same trajectory within
 // rounding. Rounding differences grow through the collisions (measured: 1e-17 m after 2000
 // steps, 3e-14 m after 6000, 1e-11 m after 20000); the bound leaves room for that growth and
