@@ -81,6 +81,10 @@ class ForceLaw : public Stage {
   virtual double stored_energy(const World& world) const = 0;
   // Whether the law models contacts between these two kinds of shape.
   virtual bool handles(ShapeKind /*a*/, ShapeKind /*b*/) const { return true; }
+  // Whether the law measures the overlap of every touching polygon pair itself and clears
+  // `touching` where it finds none. A narrowphase may then pass on, unmeasured, the polygon pairs
+  // that touched at the last step (contact_detection.hpp): the law's verdict replaces its own.
+  virtual bool confirms_polygon_overlap() const { return false; }
   // The law for `polydem export`, if other codes have its counterpart.
   virtual std::optional<ExportedLaw> exported() const { return std::nullopt; }
 };

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "geom/polygon_distance.hpp"
+#include "geom/polygon_overlap.hpp"
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
 
@@ -80,6 +81,36 @@ TEST(HeptagonsInBox, BoundedGapsNeverHideAContact) {
     }
   }
   EXPECT_GT(bounded, 10 * measured_apart) << "most separated pairs keep a bound rather than being measured";
+}
+
+TEST(HeptagonsInBox, TouchingPairsAreExactlyThoseThatOverlap) {
+  // closest_feature passes pairs that touched at the last step on to overlap_area unmeasured; the
+  // law clears `touching` where the clipped overlap has no area. Checked every step of a settling
+  // pile against the exhaustive distance and the clipped area: nothing that came apart stays
+  // touching, nothing that overlaps is missed.
+  const std::string dir = test::temp_dir("passed_on");
+  auto r = test::run_case(case_text(), 1, dir, {{"count", "150"}, {"fill_top", "0.2"}, {"steps", "10000"}},
+                          "heptagons_in_box.case");
+  const World& w = r->world();
+  std::size_t touching = 0, parted = 0;
+  for (int step = 0; step < 1500; ++step) {
+    r->sim->run(1, 1, nullptr);
+    for (const Contact& c : w.contacts.records()) {
+      if (w.corners.count(c.i) == 0 || w.corners.count(c.j) == 0) continue;
+      const PolygonView a{w.corners.of(c.i), w.corners.count(c.i)}, b{w.corners.of(c.j), w.corners.count(c.j)};
+      OverlapPolygon overlap;
+      clip_overlap(a, b, overlap);
+      const bool has_area = overlap_geometry(overlap, Vec2(1, 0)).area > 0;
+      ASSERT_EQ(c.touching, has_area) << "step " << w.step << ": pair " << c.i << "-" << c.j;
+      if (c.touching) ASSERT_TRUE(exhaustive_distance(a, b).overlap) << "step " << w.step;
+      touching += c.touching;
+      parted += !c.touching && c.distance == 0;  // passed on, came apart: measured next step
+    }
+  }
+  EXPECT_GT(touching, 1500u * 100) << "the pile must press its heptagons together";
+  EXPECT_GT(parted, 0u) << "some contacts must have come apart while passed on";
+  RecordProperty("touching_pair_steps", std::to_string(touching));
+  RecordProperty("parted_while_passed_on", std::to_string(parted));
 }
 
 TEST(HeptagonsInBox, SameBitsForOneTwoAndFourThreads) {

@@ -36,6 +36,8 @@ class OverlapAreaForce final : public ForceLaw {
   void compute_range(World& world, std::size_t begin, std::size_t end) override;
   double stable_timestep(const World& world) const override;
   double stored_energy(const World& world) const override;
+  // An overlap without area is no contact: compute_range clears `touching` there.
+  bool confirms_polygon_overlap() const override { return true; }
 
  private:
   OverlapAreaParameters p_;

@@ -78,6 +78,7 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
     const OverlapGeometry g =
         c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c) : OverlapGeometry{};
     if (!(g.area > 0)) {
+      c.touching = false;  // touching boundaries, or a pair passed on unmeasured that came apart
       c.force = Vec2(0, 0);
       c.torque_i = c.torque_j = 0;
       if (update) {  // the contact broke: its history goes

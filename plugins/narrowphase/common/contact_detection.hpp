@@ -3,6 +3,7 @@
 // (the table Box2D keys by shape-type pairs) and write the geometry into the contact record.
 // Disc pairs have closed-form geometry; the polygon-pair kernel is what narrowphases differ in,
 // so it is the template parameter: inlined, no virtual call per pair.
+#include "core/stages.hpp"
 #include "core/world.hpp"
 #include "geom/disc_contacts.hpp"
 #include "geom/polygon_distance.hpp"
@@ -25,17 +26,27 @@ inline bool still_apart(const World& world, Contact& c, const Shape& si, const S
 
 // PolygonPair: PolygonDistance(const PolygonView& i, const PolygonView& j, const Contact& c).
 // With `bound_gaps`, pairs still_apart() are not measured (separated pairs then hold a lower
-// bound of their gap, and their point and normal from when they were last measured).
+// bound of their gap, and their point and normal from when they were last measured). With
+// `pass_on_touching` too, and a force law that confirms polygon overlaps (stages.hpp), a polygon
+// pair that touched at the last step is passed on as touching without being measured: the law
+// clips it anyway, and clears `touching` (with the gap 0, so the next step measures it) if the
+// two came apart. In a packing most of the pairs still measured were touching ones, so this is
+// most of the work left (4500 heptagons: the narrowphase went from 0.77 to 0.09 s per 1000 steps).
 template <class PolygonPair>
 void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPair polygon_pair,
-                     bool bound_gaps = false) {
+                     bool bound_gaps = false, bool pass_on_touching = false) {
   std::vector<Contact>& records = world.contacts.records();
   const ParticleStore& b = world.bodies;
+  const bool pass_on = pass_on_touching && world.force_law && world.force_law->confirms_polygon_overlap();
   for (std::size_t k = begin; k < end; ++k) {
     Contact& c = records[k];
     const Shape& si = world.shapes[b.shape[c.i]];
     const Shape& sj = world.shapes[b.shape[c.j]];
     if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
+      if (pass_on && c.touching) {
+        c.distance = 0;
+        continue;
+      }
       if (bound_gaps && still_apart(world, c, si, sj)) continue;
       const PolygonView pi{world.corners.of(c.i), world.corners.count(c.i)};
       const PolygonView pj{world.corners.of(c.j), world.corners.count(c.j)};
