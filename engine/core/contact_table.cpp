@@ -18,7 +18,16 @@ void reserve_with_headroom(std::vector<T>& v, std::size_t n) {
 void ContactTable::structure_changed() {
   keys_.resize(records_.size());
   for (std::size_t k = 0; k < records_.size(); ++k) keys_[k] = {records_[k].i, records_[k].j};
+  loads_.resize(records_.size());
   indexed_bodies_ = static_cast<std::size_t>(-1);
+}
+
+void ContactTable::copy_loads(std::size_t begin, std::size_t end) {
+  for (std::size_t k = begin; k < end; ++k) {
+    const Contact& c = records_[k];
+    // Zero when apart, whatever the law left in the record: the sum adds every load.
+    loads_[k] = c.touching ? ContactLoad{c.force, c.torque_i, c.torque_j} : ContactLoad{};
+  }
 }
 
 void ContactTable::replace(std::vector<Contact> records) {
@@ -37,6 +46,8 @@ bool ContactTable::stage(const PairList& pairs) {
   records_.swap(spare_);
   reserve_with_headroom(records_, pairs.size());
   records_.resize(pairs.size());
+  reserve_with_headroom(loads_, pairs.size());
+  loads_.resize(pairs.size());
   indexed_bodies_ = static_cast<std::size_t>(-1);
   return true;
 }

@@ -45,6 +45,14 @@ struct alignas(64) Contact {
 static_assert(sizeof(Contact) == 128 && offsetof(Contact, torque_j) + sizeof(double) <= 64,
               "the per-body sum's fields must share the record's first cache line");
 
+// What the per-body sum needs of a contact, copied out of the record by the contact pass: the
+// force on j (zero unless touching) and both torques. The sum visits a body's contacts in no
+// memory order; from this array it reads 32 bytes a contact instead of the record's 64-byte line.
+struct ContactLoad {
+  Vec2 force{0, 0};
+  double torque_i = 0, torque_j = 0;
+};
+
 class ContactTable {
  public:
   // Replaces the pair set by `sorted_pairs`: records of pairs that stay keep their history,
@@ -68,6 +76,11 @@ class ContactTable {
   const std::vector<Contact>& records() const { return records_; }
   std::size_t size() const { return records_.size(); }
 
+  // One load per record, in the records' order; sized with them (after update, stage, replace or
+  // remap), filled by copy_loads. Only the per-body sum reads them; everything else reads records.
+  void copy_loads(std::size_t begin, std::size_t end);
+  const std::vector<ContactLoad>& loads() const { return loads_; }
+
   // Each body's contacts in canonical order, as (contact index, +1 if the body is j / -1 if i).
   // Rebuilt by index_bodies after update, so per-body sums need no locks.
   struct BodyContact {
@@ -85,6 +98,7 @@ class ContactTable {
   void structure_changed();
 
   std::vector<Contact> records_, spare_;
+  std::vector<ContactLoad> loads_;
   PairList keys_;  // (i, j) of records_, in the same order: the cheap "did anything change?"
   PairList old_keys_;  // keys of spare_ while a staged update is carried over
   std::vector<std::uint32_t> offsets_, fill_;

@@ -287,7 +287,10 @@ void Simulation::compute_forces() {
     if (changed) world_.contacts.carry_over(begin, end);
   };
   const auto detect = [&](std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); };
-  const auto load = [&](std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); };
+  const auto load = [&](std::size_t begin, std::size_t end) {
+    force_->compute_range(world_, begin, end);
+    world_.contacts.copy_loads(begin, end);  // while the block's records are in cache
+  };
   // The per-body index of the new pair set, for the sums of the next pass, beside the blocks.
   const auto index = [&](std::size_t, std::size_t) { world_.contacts.index_bodies(world_.bodies.size()); };
   const PassKernel side = kernel(StagePart::Sum, index);
@@ -327,17 +330,19 @@ void Simulation::sum_forces(bool and_correct) {
   ContactTable& table = world_.contacts;
   table.index_bodies(b.size());  // built beside the contact pass already: a check here
   timers_.lap(StagePart::Sum);
-  const std::vector<Contact>& records = table.records();
+  const std::vector<ContactLoad>& loads = table.loads();
+  if (loads.size() != table.size()) throw std::logic_error("sum_forces: contact loads not sized with the records");
   const Vec2 g = world_.gravity;
   // Each body's sum in its contacts' canonical order, whichever thread makes it; the corrector
-  // then moves the block's bodies while their sums are in cache, in the same pass.
+  // then moves the block's bodies while their sums are in cache, in the same pass. Contacts apart
+  // add a load of +0, which leaves every sum's bits as skipping them would (a sum that starts at
+  // +0 is never -0).
   const auto sum = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       Vec2 f(0, 0);
       double t = 0;
       for (auto* bc = table.body_begin(i); bc != table.body_end(i); ++bc) {
-        const Contact& c = records[bc->contact];
-        if (!c.touching) continue;
+        const ContactLoad& c = loads[bc->contact];
         if (bc->sign > 0) {
           f += c.force;
           t += c.torque_j;
