@@ -19,11 +19,10 @@ struct Pair {
 
 using PairList = std::vector<Pair>;
 
-// One cache line holds what the per-body sum reads (the pair, whether it touches, the force and
-// the torques), so that the sum, which visits a body's contacts in no memory order, touches one
-// line per contact rather than two. Hence the 64-byte alignment, which pads the record from 120
-// to 128 bytes. Measured: 2-4% on 1000-4500 discs, nothing at 16000 (there the sum, a quarter of
-// the step, waits on memory either way).
+// The first cache line holds the pair, whether it touches, the force and the torques: what the
+// contact pass copies into the loads (ContactLoad, below) and what outputs read. The 64-byte
+// alignment, which pads the record from 120 to 128 bytes, dates from when the per-body sum read
+// the records themselves (it gained 2-4% on 1000-4500 discs then); the sum now reads the loads.
 struct alignas(64) Contact {
   std::uint32_t i = 0, j = 0;
   // Written by the narrowphase.

@@ -11,8 +11,9 @@
 namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 4;  // 2: Stage::save_state / load_state; 3: ranged stages;
-                                            // 4: Contact laid out for the per-body sum
+inline constexpr int kPluginAbiVersion = 5;  // 2: Stage::save_state / load_state; 3: ranged stages;
+                                            // 4: Contact laid out for the per-body sum;
+                                            // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap
 
 extern "C" {
 struct PluginLibrary {
