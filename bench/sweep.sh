@@ -3,7 +3,7 @@
 # `polydem bench` (dense settled packing, 67 rows deep from 4500 up, warmed up once and saved,
 # then 3 timed repetitions per thread count). Appends to bench/results/sweep-<date>-<commit>.csv
 # with the peak resident memory per particle, the machine's core count and CPU. The whole sweep
-# took 22 minutes on 2 cores (2026-12-13), most of it the 64000-heptagon warm-up.
+# took 16 minutes on 2 cores (2026-12-13, commit dc2f129), most of it the 64000-heptagon warm-up.
 #   bench/sweep.sh [POLYDEM] [N ...]      defaults: build/polydem, 1000 4500 16000 64000
 # The best repetition's stage table of every run goes to stderr.
 set -euo pipefail

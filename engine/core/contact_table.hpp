@@ -42,7 +42,7 @@ struct alignas(64) Contact {
   double old_area = 0;
 };
 static_assert(sizeof(Contact) == 128 && offsetof(Contact, torque_j) + sizeof(double) <= 64,
-              "the per-body sum's fields must share the record's first cache line");
+              "the fields copied into the loads must share the record's first cache line");
 
 // What the per-body sum needs of a contact, copied out of the record by the contact pass: the
 // force on j (zero unless touching) and both torques. The sum visits a body's contacts in no
