@@ -58,7 +58,8 @@ class Broadphase : public Stage {
   virtual void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) = 0;
 };
 
-// For every record in world.contacts: distance, normal, contact point, touching flag.
+// For every record in world.contacts: distance, normal, contact point, touching flag. (A polygon
+// pair that touched may be passed on unmeasured to a law that confirms it, see ForceLaw.)
 class Narrowphase : public Stage {
  public:
   // Records [begin, end) only, each independently of every other.

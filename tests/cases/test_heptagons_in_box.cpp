@@ -86,8 +86,9 @@ TEST(HeptagonsInBox, BoundedGapsNeverHideAContact) {
 TEST(HeptagonsInBox, TouchingPairsAreExactlyThoseThatOverlap) {
   // closest_feature passes pairs that touched at the last step on to overlap_area unmeasured; the
   // law clears `touching` where the clipped overlap has no area. Checked every step of a settling
-  // pile against the exhaustive distance and the clipped area: nothing that came apart stays
-  // touching, nothing that overlaps is missed.
+  // pile against the exhaustive distance and the clipped area (clip_overlap is itself checked
+  // against CGAL in test_overlap_area.cpp): nothing that came apart stays touching, nothing that
+  // overlaps is missed. It fails if the law does not clear `touching`.
   const std::string dir = test::temp_dir("passed_on");
   auto r = test::run_case(case_text(), 1, dir, {{"count", "150"}, {"fill_top", "0.2"}, {"steps", "10000"}},
                           "heptagons_in_box.case");

@@ -99,8 +99,8 @@ TEST(OverlapArea, SideBySideSquaresPushApartAlongTheLine) {
 }
 
 // The shortcuts of clip_overlap: a polygon inside every line of the other is the overlap itself,
-// corner for corner; one wholly beyond a line has none; and a line that only grazes a's
-// bounding circle from outside still cuts (the circle test may skip only lines that cannot).
+// corner for corner; one wholly beyond a line has none; and a line that crosses a's bounding
+// circle near its rim still cuts (the circle test may skip only lines that cannot cut).
 TEST(OverlapArea, InsideOutsideAndGrazingLines) {
   const Posed big{{{-2, -2}, {2, -2}, {2, 2}, {-2, 2}}};
   const Posed small = place({{0.3, 0}, {0, 0.3}, {-0.3, 0}, {0, -0.3}}, Vec2(0.5, -0.4), 0.3);
