@@ -60,26 +60,38 @@ TEST(HeptagonsInBox, SkinChangesNothingButTheWork) {
   EXPECT_EQ(run({}, 2, with_skin("0.002")).hash, exact.hash) << "skin, 2 threads";
 }
 
+// The case's pile of 150 heptagons, settled for `settle` steps, then stepped 1500 times more one
+// step at a time: after each, `check(world, record)` sees the record of every polygon pair. Stops
+// at the first fatal failure inside `check`.
+template <class Check>
+void check_every_polygon_pair_each_step(const char* name, const char* settle, Check check) {
+  const std::string dir = test::temp_dir(name);
+  auto r = test::run_case(case_text(), 1, dir, {{"count", "150"}, {"fill_top", "0.2"}, {"steps", settle}},
+                          "heptagons_in_box.case");
+  const World& w = r->world();
+  for (int step = 0; step < 1500; ++step) {
+    r->sim->run(1, 1, nullptr);
+    for (const Contact& c : w.contacts.records()) {
+      if (w.corners.count(c.i) == 0 || w.corners.count(c.j) == 0) continue;
+      check(w, c);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  }
+}
+
 TEST(HeptagonsInBox, BoundedGapsNeverHideAContact) {
   // closest_feature does not measure a pair whose last gap exceeds both bodies' motion since; it
   // keeps the gap less the motion. Checked every step of a settling pile against the exhaustive
   // reference: every pair it calls apart is apart, by at least the gap it holds.
-  const std::string dir = test::temp_dir("bounded_gaps");
-  auto r = test::run_case(case_text(), 1, dir, {{"count", "150"}, {"fill_top", "0.2"}, {"steps", "3000"}},
-                          "heptagons_in_box.case");
-  const World& w = r->world();
   std::size_t bounded = 0, measured_apart = 0;
-  for (int step = 0; step < 1500; ++step) {
-    r->sim->run(1, 1, nullptr);
-    for (const Contact& c : w.contacts.records()) {
-      if (c.touching || w.corners.count(c.i) == 0 || w.corners.count(c.j) == 0) continue;
-      const PolygonDistance exact =
-          exhaustive_distance({w.corners.of(c.i), w.corners.count(c.i)}, {w.corners.of(c.j), w.corners.count(c.j)});
-      ASSERT_FALSE(exact.overlap) << "step " << w.step << ": pair " << c.i << "-" << c.j << " overlaps, called apart";
-      ASSERT_LE(c.distance, exact.distance) << "step " << w.step << ": pair " << c.i << "-" << c.j;
-      (c.distance < exact.distance ? bounded : measured_apart)++;
-    }
-  }
+  check_every_polygon_pair_each_step("bounded_gaps", "3000", [&](const World& w, const Contact& c) {
+    if (c.touching) return;
+    const PolygonDistance exact =
+        exhaustive_distance({w.corners.of(c.i), w.corners.count(c.i)}, {w.corners.of(c.j), w.corners.count(c.j)});
+    ASSERT_FALSE(exact.overlap) << "step " << w.step << ": pair " << c.i << "-" << c.j << " overlaps, called apart";
+    ASSERT_LE(c.distance, exact.distance) << "step " << w.step << ": pair " << c.i << "-" << c.j;
+    (c.distance < exact.distance ? bounded : measured_apart)++;
+  });
   EXPECT_GT(bounded, 10 * measured_apart) << "most separated pairs keep a bound rather than being measured";
 }
 
@@ -89,25 +101,17 @@ TEST(HeptagonsInBox, TouchingPairsAreExactlyThoseThatOverlap) {
   // pile against the exhaustive distance and the clipped area (clip_overlap is itself checked
   // against CGAL in test_overlap_area.cpp): nothing that came apart stays touching, nothing that
   // overlaps is missed. It fails if the law does not clear `touching`.
-  const std::string dir = test::temp_dir("passed_on");
-  auto r = test::run_case(case_text(), 1, dir, {{"count", "150"}, {"fill_top", "0.2"}, {"steps", "10000"}},
-                          "heptagons_in_box.case");
-  const World& w = r->world();
   std::size_t touching = 0, parted = 0;
-  for (int step = 0; step < 1500; ++step) {
-    r->sim->run(1, 1, nullptr);
-    for (const Contact& c : w.contacts.records()) {
-      if (w.corners.count(c.i) == 0 || w.corners.count(c.j) == 0) continue;
-      const PolygonView a{w.corners.of(c.i), w.corners.count(c.i)}, b{w.corners.of(c.j), w.corners.count(c.j)};
-      OverlapPolygon overlap;
-      clip_overlap(a, b, overlap);
-      const bool has_area = overlap_geometry(overlap, Vec2(1, 0)).area > 0;
-      ASSERT_EQ(c.touching, has_area) << "step " << w.step << ": pair " << c.i << "-" << c.j;
-      if (c.touching) ASSERT_TRUE(exhaustive_distance(a, b).overlap) << "step " << w.step;
-      touching += c.touching;
-      parted += !c.touching && c.distance == 0;  // passed on, came apart: measured next step
-    }
-  }
+  check_every_polygon_pair_each_step("passed_on", "10000", [&](const World& w, const Contact& c) {
+    const PolygonView a{w.corners.of(c.i), w.corners.count(c.i)}, b{w.corners.of(c.j), w.corners.count(c.j)};
+    OverlapPolygon overlap;
+    clip_overlap(a, b, overlap);
+    const bool has_area = overlap_geometry(overlap, Vec2(1, 0)).area > 0;
+    ASSERT_EQ(c.touching, has_area) << "step " << w.step << ": pair " << c.i << "-" << c.j;
+    if (c.touching) ASSERT_TRUE(exhaustive_distance(a, b).overlap) << "step " << w.step;
+    touching += c.touching;
+    parted += !c.touching && c.distance == 0;  // passed on, came apart: measured next step
+  });
   EXPECT_GT(touching, 1500u * 100) << "the pile must press its heptagons together";
   EXPECT_GT(parted, 0u) << "some contacts must have come apart while passed on";
   RecordProperty("touching_pair_steps", std::to_string(touching));
