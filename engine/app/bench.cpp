@@ -188,7 +188,7 @@ int bench_command(int argc, char** argv) {
   const double baseline_bytes = peak_resident_bytes();
   Registry registry;
   register_builtin_plugins(registry);
-  ThreadPoolTaskSystem tasks(threads);
+  ThreadPoolTaskSystem tasks(threads, ThreadPoolTaskSystem::kSerialBelow);
   Simulation sim(registry, tasks);
   CaseScript script = read_case_text(packing_case(shape, particles, corners, from), "bench", {}, registry);
   sim.execute(script, nullptr);
@@ -238,6 +238,7 @@ int bench_command(int argc, char** argv) {
       << ",\n  \"from\": " << json_string(from)
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
       << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)
+      << ",\n  \"candidate_pairs\": " << sim.world().contacts.size()
       << ",\n  \"particle_steps_per_second\": " << exact(n * steps / median)
       << ",\n  \"best_particle_steps_per_second\": " << exact(n * steps / best->wall)
       << ",\n  \"wall_seconds\": [";

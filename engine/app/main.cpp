@@ -171,7 +171,7 @@ int run_command(int argc, char** argv) {
     std::cerr << "polydem: " << e.what() << "\n";
     return 1;
   }
-  ThreadPoolTaskSystem tasks(o.threads);
+  ThreadPoolTaskSystem tasks(o.threads, ThreadPoolTaskSystem::kSerialBelow);
   Simulation sim(registry, tasks);
   sim.world().output_dir = o.out_dir;
   const CheckpointDirectory checkpoints(o.out_dir);

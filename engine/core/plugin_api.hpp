@@ -11,9 +11,10 @@
 namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 5;  // 2: Stage::save_state / load_state; 3: ranged stages;
+inline constexpr int kPluginAbiVersion = 6;  // 2: Stage::save_state / load_state; 3: ranged stages;
                                             // 4: Contact laid out for the per-body sum;
-                                            // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap
+                                            // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap;
+                                            // 6: TaskSystem::parallel_for with a PassSite
 
 extern "C" {
 struct PluginLibrary {

@@ -130,6 +130,9 @@ class Simulation {
   World world_;
   StageTimers timers_;
   std::vector<PassClock> clocks_;  // scratch of the fused passes' timers
+  // What each fused pass of the step cost last time: a pass too small to share runs on the
+  // calling thread (ThreadPoolTaskSystem's serial_below).
+  PassSite pose_pass_, contact_pass_, sum_pass_;
   long long steps_run_ = 0;
 
   std::unique_ptr<Broadphase> broadphase_;

@@ -108,7 +108,9 @@ TEST(HeptagonsInBox, TouchingPairsAreExactlyThoseThatOverlap) {
     clip_overlap(a, b, overlap);
     const bool has_area = overlap_geometry(overlap, Vec2(1, 0)).area > 0;
     ASSERT_EQ(c.touching, has_area) << "step " << w.step << ": pair " << c.i << "-" << c.j;
-    if (c.touching) ASSERT_TRUE(exhaustive_distance(a, b).overlap) << "step " << w.step;
+    if (c.touching) {
+      ASSERT_TRUE(exhaustive_distance(a, b).overlap) << "step " << w.step;
+    }
     touching += c.touching;
     parted += !c.touching && c.distance == 0;  // passed on, came apart: measured next step
   });

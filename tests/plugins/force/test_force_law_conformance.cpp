@@ -115,7 +115,7 @@ TEST_P(ForceLawConformance, Properties) {
     const double scale = c.force.norm() * 0.05 + 1e-300;
     // Newton's third law holds by construction (i receives -force); the torques must then balance
     // about any point: arbitrary pivots here.
-    for (const Vec2 pivot : {Vec2(0, 0), Vec2(0.3, -0.7), Vec2(-2, 5)}) {
+    for (const Vec2& pivot : {Vec2(0, 0), Vec2(0.3, -0.7), Vec2(-2, 5)}) {
       const double total = c.torque_i + c.torque_j + cross(o.position_a - pivot, Vec2(-c.force)) +
                            cross(o.position_b - pivot, c.force);
       EXPECT_NEAR(total, 0.0, 1e-12 * scale * (1 + (o.position_a - pivot).norm())) << info.name;
