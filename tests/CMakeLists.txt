@@ -12,6 +12,7 @@ add_executable(polydem_tests
   core/test_world_state.cpp
   core/test_registry.cpp
   sched/test_thread_pool.cpp
+  sched/test_sharing_policy.cpp
   case/test_case_reader.cpp
   case/test_case_fingerprint.cpp
   case/test_case_reader_fuzz_findings.cpp
@@ -58,7 +59,7 @@ add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_
 # split by the same gtest filter, so every test is in exactly one of them.
 set(polydem_threaded_tests "*ThreadPool*:Determinism.*:HeptagonsInBox.*:PointSource.SameSeedSamePour:\
 BruteForce.FindsExactlyTheOverlappingBoxes:SweepAndPrune.*:CellList.*:Cli.RunWritesSummaryAndFinalCsv:\
-Cli.BenchPrintsItsJson")
+Cli.BenchPrintsItsJson:Cli.StepsSharedOrAloneEndInTheSameState")
 # Sanitizers slow the engine down (ASan about 3x, TSan 5 to 15x), and the 1/2/4-thread runs are
 # the longest tests, so their limit grows with the build rather than failing as timeouts.
 if(POLYDEM_SANITIZE)

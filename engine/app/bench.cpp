@@ -26,6 +26,7 @@
 #include "io/atomic_file.hpp"
 #include "io/json_text.hpp"
 #include "io/run_report.hpp"
+#include "share_passes_option.hpp"
 #include "sched/thread_pool.hpp"
 #include "sim/simulation.hpp"
 #include "sim/stage_table.hpp"
@@ -35,7 +36,7 @@ namespace {
 
 constexpr const char* kBenchUsage =
     "usage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
-    " [--warmup W] [--repeat R] [--save DIR | --from DIR]\n";
+    " [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always]\n";
 
 [[noreturn]] void bench_usage(const std::string& message) {
   std::cerr << "polydem bench: " << message << "\n" << kBenchUsage;
@@ -53,7 +54,9 @@ void bench_help() {
                "                                          steps, polygons 25000), 1000 with --from\n"
                "  --repeat     R, default 3               --save DIR writes the warmed-up packing and a case\n"
                "                                          that times it (packing.csv, outlines.csv, packing.case)\n"
-               "  --from DIR   starts from the packing --save wrote (shape and N come from DIR/bench.txt)\n";
+               "  --from DIR   starts from the packing --save wrote (shape and N come from DIR/bench.txt)\n"
+               "  --share-passes auto (default): steps run on one thread while that has been faster than\n"
+               "               sharing them; always: every step is shared (as in 'polydem run')\n";
 }
 
 long parse_count(const std::string& option, const std::string& value, long min, long max) {
@@ -147,6 +150,7 @@ int bench_command(int argc, char** argv) {
   std::string save;  // where to write the warmed-up packing and the case that times it
   std::string from;  // a packing --save wrote, timed again
   unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
+  bool adaptive = true;  // --share-passes auto
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--help" || a == "-h") {
@@ -165,6 +169,12 @@ int bench_command(int argc, char** argv) {
     else if (a == "--repeat") repeat = parse_count(a, value(), 1, 1000);
     else if (a == "--save") save = value();
     else if (a == "--from") from = value();
+    else if (a == "--share-passes") {
+      const std::string v = value();
+      const std::optional<bool> word = parse_share_passes(v);
+      if (!word) bench_usage(std::string(share_passes_expected()) + ", got '" + v + "'");
+      adaptive = *word;
+    }
     else bench_usage("unknown option '" + a + "'");
   }
   if (!from.empty()) {
@@ -188,8 +198,9 @@ int bench_command(int argc, char** argv) {
   const double baseline_bytes = peak_resident_bytes();
   Registry registry;
   register_builtin_plugins(registry);
-  ThreadPoolTaskSystem tasks(threads, ThreadPoolTaskSystem::kSerialBelow);
+  ThreadPoolTaskSystem tasks(threads);
   Simulation sim(registry, tasks);
+  sim.adaptive_sharing = adaptive;
   CaseScript script = read_case_text(packing_case(shape, particles, corners, from), "bench", {}, registry);
   sim.execute(script, nullptr);
   // A loaded packing only needs its Gear derivatives back and the loading's transient gone.
@@ -234,7 +245,8 @@ int bench_command(int argc, char** argv) {
 
   std::ostringstream out;
   out << "{\n  \"shape\": " << json_string(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
-      << ",\n  \"threads\": " << threads << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
+      << ",\n  \"threads\": " << threads << ",\n  \"share_passes\": " << json_string(adaptive ? "auto" : "always")
+      << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
       << ",\n  \"from\": " << json_string(from)
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
       << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)

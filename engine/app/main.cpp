@@ -17,6 +17,7 @@
 #include "io/run_report.hpp"
 #include "plugin_listing.hpp"
 #include "progress.hpp"
+#include "share_passes_option.hpp"
 #include "sched/thread_pool.hpp"
 #include "sim/stage_table.hpp"
 
@@ -27,16 +28,21 @@ const char* const kUsage = R"(polydem - a discrete-element engine for 2D convex 
 
 usage:
   polydem run CASE [--threads N] [--out DIR] [-var NAME VALUE]... [--check] [--quiet]
-              [--checkpoint-every N] [--resume]
+              [--checkpoint-every N] [--resume] [--share-passes auto|always]
   polydem plugins [KIND]
   polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
   polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
-                [--warmup W] [--repeat R] [--save DIR]
+                [--warmup W] [--repeat R] [--save DIR] [--share-passes auto|always]
   polydem --help | --version
 
 run        executes the case file CASE (LAMMPS style: one command per line, '#' comments,
            ${name} variables, 'run N' advances N steps)
   --threads N     worker threads (default: all cores); results are bit-identical for any N
+  --share-passes auto|always
+                  auto (default): steps run on one thread while that has been faster than
+                  sharing them (small systems, where waking a thread costs more than it
+                  saves; both ways are timed again every 1024 steps); always: every step is
+                  shared. Results are the same either way
   --out DIR       output directory (default: out/<case name>); created if missing
   -var NAME VALUE sets ${NAME}; wins over the case file's 'variable' lines (repeatable)
   --check         reads and checks the whole case, runs nothing
@@ -77,6 +83,7 @@ struct RunOptions {
   Variables vars;
   bool check = false, quiet = false, resume = false;
   long long checkpoint_every = -1;  // -1: as the case says
+  bool adaptive = true;  // --share-passes auto
 };
 
 [[noreturn]] void usage_error(const std::string& message) {
@@ -109,6 +116,11 @@ RunOptions parse_run(int argc, char** argv) {
       const long long n = std::strtoll(v.c_str(), &end, 10);
       if (v.empty() || *end != '\0' || n < 0) usage_error("--checkpoint-every expects a whole number of steps (0: never), got '" + v + "'");
       o.checkpoint_every = n;
+    } else if (a == "--share-passes") {
+      const std::string v = value("auto or always");
+      const std::optional<bool> adaptive = parse_share_passes(v);
+      if (!adaptive) usage_error(std::string(share_passes_expected()) + ", got '" + v + "'");
+      o.adaptive = *adaptive;
     } else if (a == "--resume") {
       o.resume = true;
     } else if (a == "--check") {
@@ -171,8 +183,9 @@ int run_command(int argc, char** argv) {
     std::cerr << "polydem: " << e.what() << "\n";
     return 1;
   }
-  ThreadPoolTaskSystem tasks(o.threads, ThreadPoolTaskSystem::kSerialBelow);
+  ThreadPoolTaskSystem tasks(o.threads);
   Simulation sim(registry, tasks);
+  sim.adaptive_sharing = o.adaptive;
   sim.world().output_dir = o.out_dir;
   const CheckpointDirectory checkpoints(o.out_dir);
   LoadedCheckpoint resume_from;

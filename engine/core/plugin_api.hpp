@@ -14,7 +14,7 @@ namespace polydem {
 inline constexpr int kPluginAbiVersion = 6;  // 2: Stage::save_state / load_state; 3: ranged stages;
                                             // 4: Contact laid out for the per-body sum;
                                             // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap;
-                                            // 6: TaskSystem::parallel_for with a PassSite
+                                            // 6: TaskSystem::set_alone
 
 extern "C" {
 struct PluginLibrary {

@@ -29,22 +29,16 @@ struct ParallelAccount {
   std::uint64_t calls = 0;
 };
 
-// What one call site's last pass cost (the busy seconds of all workers together), kept by the
-// caller from one pass to the next, so that a task system may run a pass too small to pay for
-// waking a helper on the calling thread alone. Same blocks, same order: the same results.
-struct PassSite {
-  double work = -1;  // < 0: not measured yet
-};
-
 class TaskSystem {
  public:
   using RangeFn = std::function<void(std::size_t begin, std::size_t end, unsigned worker)>;
   virtual ~TaskSystem() = default;
   virtual unsigned workers() const = 0;
   // Returns when every block has run; an exception from any block is rethrown here.
-  void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) { run(n, grain, fn, nullptr); }
-  // The same, for a pass that runs again and again (every step): `site` keeps what it cost.
-  void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn, PassSite& site) { run(n, grain, fn, &site); }
+  virtual void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) = 0;
+  // While set, every parallel_for runs its blocks on the calling thread, in order: the engine
+  // sets it for the steps that have run faster so (SharingPolicy). Results do not change.
+  virtual void set_alone(bool /*alone*/) {}
 
   static std::size_t block_count(std::size_t n, std::size_t grain) {
     return grain == 0 ? 0 : (n + grain - 1) / grain;
@@ -63,27 +57,16 @@ class TaskSystem {
     ++account_.calls;
   }
   ParallelAccount account_;
-
- private:
-  virtual void run(std::size_t n, std::size_t grain, const RangeFn& fn, PassSite* site) = 0;
 };
 
 class SerialTaskSystem final : public TaskSystem {
  public:
   unsigned workers() const override { return 1; }
-  // Every block on the calling thread, in order; also what a pool does with a pass too small.
-  static void run_blocks(std::size_t n, std::size_t grain, const RangeFn& fn) {
-    for (std::size_t begin = 0; begin < n; begin += grain) fn(begin, std::min(n, begin + grain), 0);
-  }
-
- private:
-  void run(std::size_t n, std::size_t grain, const RangeFn& fn, PassSite* site) override {
+  void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) override {
     if (grain == 0) grain = 1;
     const auto start = Clock::now();
-    run_blocks(n, grain, fn);
-    const double seconds = seconds_since(start);
-    charge_serial_call(seconds);
-    if (site) site->work = seconds;
+    for (std::size_t begin = 0; begin < n; begin += grain) fn(begin, std::min(n, begin + grain), 0);
+    charge_serial_call(seconds_since(start));
   }
 };
 

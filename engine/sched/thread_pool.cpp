@@ -14,10 +14,9 @@ constexpr std::uint64_t cursor(std::uint32_t generation, std::uint64_t block) {
 
 }  // namespace
 
-ThreadPoolTaskSystem::ThreadPoolTaskSystem(unsigned threads, double serial_below)
+ThreadPoolTaskSystem::ThreadPoolTaskSystem(unsigned threads)
     : segments_(std::make_unique<Segment[]>(std::max(1u, threads))),
-      busy_(std::make_unique<Busy[]>(std::max(1u, threads))),
-      serial_below_(serial_below) {
+      busy_(std::make_unique<Busy[]>(std::max(1u, threads))) {
   for (unsigned w = 1; w < std::max(1u, threads); ++w)
     helpers_.emplace_back([this, w] { helper_loop(w); });
 }
@@ -94,20 +93,14 @@ void ThreadPoolTaskSystem::helper_loop(unsigned worker) {
   }
 }
 
-void ThreadPoolTaskSystem::run(std::size_t n, std::size_t grain, const RangeFn& fn, PassSite* site) {
+void ThreadPoolTaskSystem::parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) {
   if (grain == 0) grain = 1;
   const std::size_t blocks = block_count(n, grain);
   if (blocks == 0) return;
   const auto start = Clock::now();
-  // Not worth waking anyone: one block, no helper, or a pass that last cost less work than a
-  // wake-up round trip would. The caller's own time is then the site's measure, so a pass that
-  // grows (a heap being poured) is shared again from the next step on.
-  const bool small = site && site->work >= 0 && site->work < serial_below_;
-  if (blocks == 1 || helpers_.empty() || small) {
-    SerialTaskSystem::run_blocks(n, grain, fn);
-    const double seconds = seconds_since(start);
-    charge_serial_call(seconds);
-    if (site) site->work = seconds;
+  if (blocks == 1 || helpers_.empty() || alone_) {  // not worth waking anyone
+    SerialTaskSystem().parallel_for(n, grain, fn);
+    charge_serial_call(seconds_since(start));
     return;
   }
   if (blocks >= kClosed) throw std::length_error("parallel_for: more than 2^32 blocks");
@@ -147,14 +140,12 @@ void ThreadPoolTaskSystem::run(std::size_t n, std::size_t grain, const RangeFn& 
     std::swap(error, error_);
   }
   account_.wall += seconds_since(start);
-  double busiest = 0, work = 0;
+  double busiest = 0;
   for (unsigned w = 0; w < workers; ++w) {
-    work += busy_[w].seconds;
+    account_.work += busy_[w].seconds;
     busiest = std::max(busiest, busy_[w].seconds);
   }
-  account_.work += work;
   account_.critical += busiest;
-  if (site) site->work = work;
   ++account_.calls;
   if (error) std::rethrow_exception(error);
 }

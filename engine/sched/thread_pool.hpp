@@ -6,9 +6,8 @@
 // interrupt through the hypervisor) and nothing may spin:
 //
 //   * Idle workers sleep on a condition variable; nobody spins.
-//   * A pass that comes again every step (a PassSite) and last cost less work than
-//     `serial_below` runs on the caller alone: a 1000-disc step is a few such passes of tens of
-//     microseconds, which sharing made slower than one thread.
+//   * set_alone(true) runs every pass on the caller until it is cleared: the engine does so
+//     for small systems, whose steps sharing made slower (sched/sharing_policy.hpp).
 //   * The caller never waits for a worker that has not started: it waits for unfinished
 //     *blocks*, not for workers. A helper that wakes after the caller has done every block
 //     finds nothing left and goes back to sleep; the caller has long returned. So a pass too
@@ -38,27 +37,16 @@ namespace polydem {
 
 class ThreadPoolTaskSystem final : public TaskSystem {
  public:
-  // `serial_below` (seconds): a pass whose site last cost less work than this runs on the
-  // calling thread alone (0: every pass of more than one block is shared). See kSerialBelow.
-  explicit ThreadPoolTaskSystem(unsigned threads, double serial_below = 0);
+  explicit ThreadPoolTaskSystem(unsigned threads);
   ~ThreadPoolTaskSystem() override;
   ThreadPoolTaskSystem(const ThreadPoolTaskSystem&) = delete;
   ThreadPoolTaskSystem& operator=(const ThreadPoolTaskSystem&) = delete;
 
   unsigned workers() const override { return static_cast<unsigned>(helpers_.size()) + 1; }
-
-  // What `polydem run` and `polydem bench` give for serial_below. A shared pass costs a wake-up
-  // (~25 microseconds here) and, for a small one, more work in all than one thread needs, as
-  // the cores trade its cache lines; so sharing pays only from about four wake-ups' worth of
-  // work. Measured on this 2-vCPU VM, `bench --from` 1000 discs on 2 threads, medians of 5
-  // interleaved best-of-3 runs: 10.7 M particle-steps/s sharing everything, 14.3 M with 50
-  // microseconds, 17.6 M with 100 (one thread: 17.0 M); 4500 discs and heptagons unchanged
-  // within the noise.
-  static constexpr double kSerialBelow = 100e-6;
+  void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) override;
+  void set_alone(bool alone) override { alone_ = alone; }
 
  private:
-  void run(std::size_t n, std::size_t grain, const RangeFn& fn, PassSite* site) override;
-
   // One worker's segment of the current job: the next block to hand out, packed with the
   // job's generation (high 32 bits) so that a claim by CAS fails once the job is replaced.
   struct alignas(64) Segment {
@@ -90,7 +78,7 @@ class ThreadPoolTaskSystem final : public TaskSystem {
 
   boost::mutex mutex_;
   boost::condition_variable wake_, done_;
-  const double serial_below_;
+  bool alone_ = false;        // read and written by the calling thread only
   bool stopping_ = false;     // under mutex_
   std::exception_ptr error_;  // under mutex_
 };

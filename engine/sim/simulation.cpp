@@ -30,7 +30,7 @@ PassKernel kernel(StagePart part, const F& f) {
 // threads are woken and awaited once for all of them, and charges the pass to their parts in
 // proportion to what the blocks measured of each. A `side` task (its range is empty) runs once,
 // as the pass's first item, beside the blocks: work that needs no block's results.
-void fused_pass(TaskSystem& tasks, PassSite& site, StageTimers& timers, std::vector<PassClock>& clocks, std::size_t n,
+void fused_pass(TaskSystem& tasks, StageTimers& timers, std::vector<PassClock>& clocks, std::size_t n,
                 std::size_t grain, std::initializer_list<PassKernel> kernels, const PassKernel* side = nullptr) {
   using Clock = std::chrono::steady_clock;
   if (kernels.size() + (side ? 1 : 0) > PassClock::kParts) throw std::logic_error("fused_pass: too many kernels");
@@ -54,7 +54,7 @@ void fused_pass(TaskSystem& tasks, PassSite& site, StageTimers& timers, std::vec
         start = now;
       }
     }
-  }, site);
+  });
   std::array<StageTimers::Share, PassClock::kParts> shares{};
   const std::size_t parts = kernels.size() + skip;
   double total = 0;
@@ -221,8 +221,20 @@ bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
 }
 
 bool Simulation::advance(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle) {
+  const bool adaptive = adaptive_sharing && tasks_.workers() > 1;
+  struct Shared {  // whatever ends the loop, the task system shares again afterwards
+    TaskSystem& tasks;
+    ~Shared() { tasks.set_alone(false); }
+  } shared_after{tasks_};
   while (position_.steps_done < steps && !position_.settled) {
-    step();
+    if (adaptive) {
+      tasks_.set_alone(sharing_.alone());
+      const auto start = std::chrono::steady_clock::now();
+      step();
+      sharing_.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    } else {
+      step();
+    }
     ++steps_run_;
     ++position_.steps_done;
     if (monitor) monitor->step_done(world_, steps_run_, total_steps);
@@ -294,7 +306,7 @@ void Simulation::compute_forces() {
   // The per-body index of the new pair set, for the sums of the next pass, beside the blocks.
   const auto index = [&](std::size_t, std::size_t) { world_.contacts.index_bodies(world_.bodies.size()); };
   const PassKernel side = kernel(StagePart::Sum, index);
-  fused_pass(tasks_, contact_pass_, timers_, clocks_, world_.contacts.size(), kContactGrain,
+  fused_pass(tasks_, timers_, clocks_, world_.contacts.size(), kContactGrain,
              {kernel(StagePart::Broadphase, carry), kernel(StagePart::Narrowphase, detect),
               kernel(StagePart::Force, load)},
              &side);
@@ -307,7 +319,7 @@ void Simulation::step() {
   const std::uint64_t posed_layout = world_.corners.prepare(world_);
   const auto predict = [&](std::size_t begin, std::size_t end) { integrator_->predict_range(world_, begin, end); };
   const auto pose = [&](std::size_t begin, std::size_t end) { world_.corners.update_range(world_, begin, end); };
-  fused_pass(tasks_, pose_pass_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
+  fused_pass(tasks_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
              {kernel(StagePart::Predict, predict), kernel(StagePart::Broadphase, pose)});
   for (auto& b : boundaries_) b->update(world_);
   for (auto& s : sources_) s->insert(world_);
@@ -359,7 +371,7 @@ void Simulation::sum_forces(bool and_correct) {
   const auto correct = [&](std::size_t begin, std::size_t end) {
     if (and_correct) integrator_->correct_range(world_, begin, end);
   };
-  fused_pass(tasks_, sum_pass_, timers_, clocks_, b.size(), kBodyGrain,
+  fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
              {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)});
 }
 

@@ -14,6 +14,7 @@
 
 #include "../case/case_script.hpp"
 #include "../core/world.hpp"
+#include "../sched/sharing_policy.hpp"
 #include "../sched/task_system.hpp"
 #include "stage_timers.hpp"
 
@@ -107,6 +108,12 @@ class Simulation {
   // Where warnings and notes go (stderr by default).
   std::function<void(const std::string&)> warn, inform;
 
+  // With more than one worker: run each step shared or on one thread, whichever has been
+  // faster (SharingPolicy; `polydem run --share-passes auto`). Off by default, so that tests
+  // exercise the threads on their small systems. Never changes a result.
+  bool adaptive_sharing = false;
+  const SharingPolicy& sharing() const { return sharing_; }
+
  private:
   // `act`: let a source insert and a boundary create its walls now (not when resuming).
   void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act = true);
@@ -130,9 +137,7 @@ class Simulation {
   World world_;
   StageTimers timers_;
   std::vector<PassClock> clocks_;  // scratch of the fused passes' timers
-  // What each fused pass of the step cost last time: a pass too small to share runs on the
-  // calling thread (ThreadPoolTaskSystem's serial_below).
-  PassSite pose_pass_, contact_pass_, sum_pass_;
+  SharingPolicy sharing_;
   long long steps_run_ = 0;
 
   std::unique_ptr<Broadphase> broadphase_;

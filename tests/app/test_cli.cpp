@@ -91,6 +91,33 @@ TEST(Cli, BadOptionsExitTwo) {
   EXPECT_EQ(polydem("run a.case --threads").status, 2);
   EXPECT_EQ(polydem("run a.case -var onlyname").status, 2);
   EXPECT_EQ(polydem("run a.case --bogus").status, 2);
+  Result r = polydem("run a.case --share-passes sometimes");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--share-passes expects auto or always, got 'sometimes'"), std::string::npos) << r.output;
+  EXPECT_EQ(polydem("bench --share-passes").status, 2);
+}
+
+TEST(Cli, StepsSharedOrAloneEndInTheSameState) {
+  // --share-passes auto (the default) runs this small system's steps on one thread once that
+  // proves faster; always shares every step. The same bits either way, and as on one thread.
+  const std::string dir = test::temp_dir("cli-share");
+  const std::string c = write_case(dir, R"(timestep 1e-4
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.3 ylo 0 yhi 0.3
+source fill_region xlo 0 xhi 0.3 ylo 0 yhi 0.2 count 600 radii 0.003,0.004 seed 5
+run 1200
+)");
+  auto hash = [&](const std::string& options, const std::string& out) {
+    Result r = polydem("run " + c + " --quiet " + options + " --out " + dir + "/" + out);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string summary = slurp(dir + "/" + out + "/summary.json");
+    const std::size_t at = summary.find("\"state_hash\"");
+    return at == std::string::npos ? std::string("none") : summary.substr(at, 40);
+  };
+  const std::string one = hash("--threads 1", "one");
+  EXPECT_NE(one, "none");
+  EXPECT_EQ(hash("--threads 2 --share-passes auto", "auto"), one);
+  EXPECT_EQ(hash("--threads 2 --share-passes always", "always"), one);
 }
 
 TEST(Cli, CheckReadsWithoutRunning) {
@@ -146,7 +173,7 @@ TEST(Cli, BenchPrintsItsJson) {
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* key : {"\"shape\": \"5-gon\"", "\"particles\": 200", "\"threads\": 2", "\"steps\": 20",
                           "\"particle_steps_per_second\"", "\"contacts\"", "\"stage_seconds\"", "\"cores\"",
-                          "\"peak_bytes_per_particle\""})
+                          "\"peak_bytes_per_particle\"", "\"candidate_pairs\"", "\"share_passes\": \"auto\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
   EXPECT_EQ(polydem("bench --shape cube").status, 2);
   EXPECT_EQ(polydem("bench --particles 1").status, 2);

@@ -1,7 +1,7 @@
 // The thread pool's contract (sched/task_system.hpp): every index once, block boundaries that
 // depend only on n and grain, worker indices in range, exceptions carried back to the caller,
-// and a pool that stays usable; a pass whose site last cost little runs on the caller alone.
-// The serial task system must cut the same blocks.
+// and a pool that stays usable; set_alone keeps every block on the caller. The serial task
+// system must cut the same blocks.
 #include "sched/thread_pool.hpp"
 
 #include <gtest/gtest.h>
@@ -163,22 +163,40 @@ TEST(ThreadPool, ZeroThreadsMeansOne) {
 
 // Two blocks that each wait (up to 5 s, so a failure cannot hang) for the other to start: true
 // only if the pool really ran them at the same time.
-bool ran_concurrently(TaskSystem& pool, PassSite* site = nullptr) {
+bool ran_concurrently(TaskSystem& pool) {
   std::atomic<int> started{0};
   std::atomic<bool> both{true};
-  const auto block = [&](std::size_t, std::size_t, unsigned) {
+  pool.parallel_for(2, 1, [&](std::size_t, std::size_t, unsigned) {
     ++started;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     while (started.load() < 2 && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
     if (started.load() < 2) both = false;
-  };
-  if (site) pool.parallel_for(2, 1, block, *site);
-  else pool.parallel_for(2, 1, block);
+  });
   return both.load();
 }
 
 TEST(ThreadPool, BlocksRunConcurrently) {
   ThreadPoolTaskSystem pool(2);
+  EXPECT_TRUE(ran_concurrently(pool));
+}
+
+TEST(ThreadPool, AloneRunsEveryBlockOnTheCallerInOrderUntilCleared) {
+  ThreadPoolTaskSystem pool(2);
+  pool.set_alone(true);
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<std::thread::id> threads;
+    std::vector<unsigned> workers;
+    Blocks blocks;
+    pool.parallel_for(100, 7, [&](std::size_t begin, std::size_t end, unsigned worker) {
+      threads.push_back(std::this_thread::get_id());  // unguarded: a second thread here is a race TSan reports
+      workers.push_back(worker);
+      blocks.push_back({begin, end});
+    });
+    EXPECT_EQ(blocks, expected_blocks(100, 7)) << "pass " << pass;  // every block, in order
+    EXPECT_EQ(threads, std::vector<std::thread::id>(blocks.size(), std::this_thread::get_id()));
+    EXPECT_EQ(workers, std::vector<unsigned>(blocks.size(), 0u));
+  }
+  pool.set_alone(false);
   EXPECT_TRUE(ran_concurrently(pool));
 }
 
@@ -198,64 +216,6 @@ TEST(ThreadPool, DistinctWorkersSeenConcurrently) {
       in_use[w].fetch_sub(1);
     });
   EXPECT_FALSE(clash.load());
-}
-
-// Which threads and worker indices ran the blocks of one pass, in the order they ran.
-struct Runners {
-  std::vector<std::thread::id> threads;
-  std::vector<unsigned> workers;
-  Blocks blocks;
-};
-
-Runners runners(TaskSystem& pool, PassSite& site, std::size_t n, std::size_t grain) {
-  Runners r;
-  std::mutex mutex;
-  pool.parallel_for(n, grain, [&](std::size_t begin, std::size_t end, unsigned worker) {
-    std::lock_guard<std::mutex> lock(mutex);
-    r.threads.push_back(std::this_thread::get_id());
-    r.workers.push_back(worker);
-    r.blocks.push_back({begin, end});
-  }, site);
-  return r;
-}
-
-TEST(ThreadPool, PassSiteKeepsTheWorkOfItsLastPass) {
-  // The site holds the busy seconds of every worker together: two blocks of >= 20 ms each.
-  ThreadPoolTaskSystem pool(2, 1e-3);
-  PassSite site;
-  EXPECT_LT(site.work, 0);
-  pool.parallel_for(2, 1, [](std::size_t, std::size_t, unsigned) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }, site);
-  EXPECT_GE(site.work, 0.040);
-  EXPECT_LT(site.work, 5.0);
-}
-
-TEST(ThreadPool, PassThatCostLittleRunsOnTheCallerInBlockOrder) {
-  ThreadPoolTaskSystem pool(2, 1e-3);
-  PassSite site;
-  site.work = 0.5e-3;  // last time: below serial_below
-  const Runners r = runners(pool, site, 100, 7);
-  EXPECT_EQ(r.blocks, expected_blocks(100, 7));  // every block, in order
-  for (std::size_t k = 0; k < r.threads.size(); ++k) {
-    EXPECT_EQ(r.threads[k], std::this_thread::get_id()) << "block " << k;
-    EXPECT_EQ(r.workers[k], 0u) << "block " << k;
-  }
-  EXPECT_GE(site.work, 0);  // measured again, on the caller
-  EXPECT_LT(site.work, 1.0);
-}
-
-TEST(ThreadPool, PassesNotKnownToBeSmallAreShared) {
-  // Only a site measured below the line runs alone: a new site, one above the line, a pool with
-  // serial_below 0, and a call without a site all share the pass (both blocks run at once).
-  ThreadPoolTaskSystem pool(2, 1e-3), eager(2);
-  PassSite fresh, large, measured_small;
-  large.work = 2e-3;
-  measured_small.work = 0.5e-3;
-  EXPECT_TRUE(ran_concurrently(pool, &fresh));
-  EXPECT_TRUE(ran_concurrently(pool, &large));
-  EXPECT_TRUE(ran_concurrently(eager, &measured_small));
-  EXPECT_TRUE(ran_concurrently(pool));
 }
 
 TEST(ThreadPool, ConstructAndDestroyWithoutWork) {

@@ -32,6 +32,18 @@ TEST(Determinism, SameStateHashForOneTwoAndFourThreads) {
   }
 }
 
+TEST(Determinism, StepsRunAloneOrSharedGiveTheSameState) {
+  // `--share-passes auto`: 2 threads, each step shared or alone as the policy chooses; its
+  // first windows time both ways, so both ran here. Same bits as one thread.
+  auto serial = test::run_case(kCase, 1);
+  auto adaptive = test::prepare_case(kCase, 2);
+  adaptive->sim->adaptive_sharing = true;
+  adaptive->sim->execute(adaptive->script, nullptr);
+  EXPECT_GE(adaptive->sim->sharing().median(true), 0) << "some steps ran alone";
+  EXPECT_GE(adaptive->sim->sharing().median(false), 0) << "some steps ran shared";
+  EXPECT_EQ(state_hash(adaptive->world().bodies), state_hash(serial->world().bodies));
+}
+
 TEST(Determinism, DifferentSeedsGiveDifferentStates) {
   // Guards the test above against a hash that ignores the state.
   auto a = test::run_case(kCase, 2);

@@ -120,7 +120,7 @@ void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& 
   append_new_bodies(world);
   tasks.parallel_for(2, 1, [&](std::size_t begin, std::size_t end, unsigned) {
     for (std::size_t axis = begin; axis < end; ++axis) sort_axis(static_cast<int>(axis), world, touched_[axis]);
-  }, sort_pass_);
+  });
   // Every touched pair is decided by its final boxes: in if they overlap, out if not.
   PairList& touched = touched_[0];
   touched.insert(touched.end(), touched_[1].begin(), touched_[1].end());

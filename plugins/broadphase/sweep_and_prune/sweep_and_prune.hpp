@@ -22,7 +22,6 @@
 
 #include "core/stages.hpp"
 #include "core/box.hpp"
-#include "sched/task_system.hpp"
 
 namespace polydem {
 
@@ -47,7 +46,6 @@ class SweepAndPrune final : public Broadphase {
   std::vector<Box> boxes_;  // the bodies' boxes grown by the skin, as of the last sort
   std::vector<Bound> bounds_[2];
   PairList touched_[2], candidates_, merged_;
-  PassSite sort_pass_;  // the two sorts are shared only when they are worth a wake-up
   std::size_t bodies_ = 0;
   std::uint64_t removal_version_ = ~0ull;
 };
