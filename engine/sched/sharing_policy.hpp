@@ -9,6 +9,9 @@
 //   steps:   0..15 shared | 16..31 alone | then the faster way; every kPeriod steps the faster
 //            way is timed for a window and the other way for the next, and the faster is kept
 //
+// So 16 steps in 4096 run the slower way (0.4%); a heap poured at one particle per hundred
+// steps has grown by some 40 particles between two timings.
+//
 // Each window's first kSettle steps are not counted (caches refilling after the switch); the
 // rest give a median, which one slow step (an output written, the host taking the core) does
 // not move. Which way a step runs never changes what it computes (task_system.hpp).
@@ -19,7 +22,7 @@ namespace polydem {
 
 class SharingPolicy {
  public:
-  static constexpr long kWindow = 16, kSettle = 4, kPeriod = 1024;
+  static constexpr long kWindow = 16, kSettle = 4, kPeriod = 4096;
 
   // For the step about to run.
   bool alone() const { return where(step_).alone; }
