@@ -21,7 +21,7 @@ inline double corner_edge(const Vec2& p, const Vec2& e0, const Vec2& e1, Vec2& n
 
 struct Best {
   double d2 = std::numeric_limits<double>::infinity();
-  Vec2 pa, pb;
+  Vec2 pa{0, 0}, pb{0, 0};
   int fa = 0, fb = 0;
   // Corner `c` of a against edge (e, e+1) of b.
   void corner_of_a(const PolygonView& a, int c, const PolygonView& b, int e) {
@@ -175,7 +175,7 @@ PolygonDistance closest_feature_distance(const PolygonView& a, const PolygonView
       return r;
     }
     double best = std::numeric_limits<double>::infinity();
-    Point keep[2];
+    Point keep[2] = {s[0], s[1]};  // the loop below replaces them unless every distance is NaN
     int keep_count = 0;
     for (int k = 0; k < 3; ++k) {
       Point edge[2] = {s[k], s[(k + 1) % 3]};
