@@ -239,7 +239,10 @@ int run_command(int argc, char** argv) {
     std::cerr << "polydem: error: " << e.what() << "\n";
     return 1;
   }
-  if (!o.quiet) print_stage_table(std::cerr, sim.timers(), o.threads, wall);
+  if (!o.quiet) {
+    print_stage_table(std::cerr, sim.timers(), o.threads, wall);
+    print_sharing(std::cerr, sim.sharing());
+  }
   if (sim.interrupted()) {
     std::cerr << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
               << sim.world().time << " s); all outputs in " << o.out_dir

@@ -87,6 +87,8 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
     out << "  \"time\": " << json_number(w.time) << ",\n";
     out << "  \"timestep\": " << json_number(w.dt) << ",\n";
     out << "  \"threads\": " << facts.threads << ",\n";
+    // Steps the sharing policy ran on one thread (--share-passes auto); 0 with always.
+    out << "  \"steps_alone\": " << sim.sharing().alone_steps() << ",\n";
     out << "  \"wall_seconds\": " << json_number(facts.wall_seconds) << ",\n";
     out << "  \"particle_steps_per_second\": " << json_number(rate) << ",\n";
     out << "  \"contacts\": " << touching << ",\n";

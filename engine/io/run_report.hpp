@@ -1,7 +1,7 @@
 #pragma once
 // The files every run leaves in its output directory, the contract later tools rely on:
 //   final.csv     id,x,y,angle,vx,vy,omega per particle, in id order, every digit (round-trip exact)
-//   summary.json  particles, steps, threads, wall_seconds, particle_steps_per_second,
+//   summary.json  particles, steps, threads, steps_alone, wall_seconds, particle_steps_per_second,
 //                 stage_seconds{...}, state_hash, and the case's pipeline and variables
 #include <cstdint>
 #include <string>

@@ -29,6 +29,7 @@ class SharingPolicy {
   // That step's wall time (seconds).
   void record(double seconds) {
     const Place p = where(step_++);
+    alone_steps_ += p.alone;
     if (p.offset < kSettle || p.offset >= kWindow) return;
     samples_[p.offset - kSettle] = seconds;
     if (p.offset + 1 < kWindow) return;
@@ -40,6 +41,9 @@ class SharingPolicy {
   bool prefers_alone() const { return prefer_alone_; }
   // The medians of the last windows, shared and alone (< 0: not timed yet).
   double median(bool alone) const { return median_[alone]; }
+  // Steps recorded, and how many of them ran alone (for the run's report).
+  long steps() const { return step_; }
+  long alone_steps() const { return alone_steps_; }
 
  private:
   struct Place {
@@ -59,7 +63,7 @@ class SharingPolicy {
     return {!prefer_alone_, offset, offset == kWindow - 1};
   }
 
-  long step_ = 0;
+  long step_ = 0, alone_steps_ = 0;
   bool prefer_alone_ = false;
   double median_[2] = {-1, -1};
   std::array<double, kWindow - kSettle> samples_{};

@@ -46,4 +46,18 @@ void print_stage_table(std::ostream& out, const StageTimers& t, unsigned threads
   out.precision(precision);
 }
 
+void print_sharing(std::ostream& out, const SharingPolicy& policy) {
+  if (policy.steps() == 0) return;
+  const auto flags = out.flags();
+  const auto precision = out.precision();
+  out << "  sharing: " << policy.alone_steps() << " of " << policy.steps() << " steps ran on one thread, "
+      << (policy.prefers_alone() ? "faster for this system" : "to time that way") << std::setprecision(3);
+  if (policy.median(true) >= 0 && policy.median(false) >= 0)
+    out << " (median step " << 1e3 * policy.median(true) << " ms alone, " << 1e3 * policy.median(false)
+        << " ms shared)";
+  out << "; --share-passes always shares every step\n";
+  out.flags(flags);
+  out.precision(precision);
+}
+
 }  // namespace polydem

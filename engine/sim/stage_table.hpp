@@ -5,6 +5,7 @@
 // two-thread times vary between runs; the prediction from the timers is the steadier figure.
 #include <ostream>
 
+#include "../sched/sharing_policy.hpp"
 #include "stage_timers.hpp"
 
 namespace polydem {
@@ -24,5 +25,8 @@ struct AmdahlEstimate {
 
 AmdahlEstimate amdahl_estimate(const StageTimers& timers);
 void print_stage_table(std::ostream& out, const StageTimers& timers, unsigned threads, double wall);
+// How many steps ran on one thread and why (sched/sharing_policy.hpp); nothing when the policy
+// timed no step (one thread, or --share-passes always).
+void print_sharing(std::ostream& out, const SharingPolicy& policy);
 
 }  // namespace polydem

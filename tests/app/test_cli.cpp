@@ -118,6 +118,9 @@ run 1200
   EXPECT_NE(one, "none");
   EXPECT_EQ(hash("--threads 2 --share-passes auto", "auto"), one);
   EXPECT_EQ(hash("--threads 2 --share-passes always", "always"), one);
+  // The policy's first windows time both ways: some steps ran alone, and the summary says so.
+  EXPECT_NE(slurp(dir + "/always/summary.json").find("\"steps_alone\": 0,"), std::string::npos);
+  EXPECT_EQ(slurp(dir + "/auto/summary.json").find("\"steps_alone\": 0,"), std::string::npos);
 }
 
 TEST(Cli, CheckReadsWithoutRunning) {
