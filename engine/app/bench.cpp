@@ -246,6 +246,7 @@ int bench_command(int argc, char** argv) {
   std::ostringstream out;
   out << "{\n  \"shape\": " << json_string(shape) << ",\n  \"particles\": " << sim.world().bodies.mobile_count()
       << ",\n  \"threads\": " << threads << ",\n  \"share_passes\": " << json_string(adaptive ? "auto" : "always")
+      << ",\n  \"steps_alone\": " << sim.sharing().alone_steps()  // warm-up and timed steps together
       << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
       << ",\n  \"from\": " << json_string(from)
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
@@ -269,6 +270,7 @@ int bench_command(int argc, char** argv) {
   // went, and what the wake-ups and waits of the parallel passes cost.
   std::cerr << "polydem bench: stage table of the best of " << repeat << " repetitions\n";
   print_stage_table(std::cerr, best->stages, threads, best->wall);
+  print_sharing(std::cerr, sim.sharing());
   return 0;
 }
 
