@@ -50,11 +50,11 @@ void print_sharing(std::ostream& out, const SharingPolicy& policy) {
   if (policy.steps() == 0) return;
   const auto flags = out.flags();
   const auto precision = out.precision();
-  out << "  sharing: " << policy.alone_steps() << " of " << policy.steps() << " steps ran on one thread, "
-      << (policy.prefers_alone() ? "faster for this system" : "to time that way") << std::setprecision(3);
+  out << "  sharing: " << policy.alone_steps() << " of " << policy.steps()
+      << " steps ran on one thread (where that was faster, and to time it)" << std::setprecision(3);
   if (policy.median(true) >= 0 && policy.median(false) >= 0)
-    out << " (median step " << 1e3 * policy.median(true) << " ms alone, " << 1e3 * policy.median(false)
-        << " ms shared)";
+    out << "; last timing: median step " << 1e3 * policy.median(true) << " ms alone, " << 1e3 * policy.median(false)
+        << " ms shared, so now " << (policy.prefers_alone() ? "alone" : "shared");
   out << "; --share-passes always shares every step\n";
   out.flags(flags);
   out.precision(precision);
