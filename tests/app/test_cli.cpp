@@ -110,12 +110,10 @@ run 1200
   auto hash = [&](const std::string& options, const std::string& out) {
     Result r = polydem("run " + c + " --quiet " + options + " --out " + dir + "/" + out);
     EXPECT_EQ(r.status, 0) << r.output;
-    const std::string summary = slurp(dir + "/" + out + "/summary.json");
-    const std::size_t at = summary.find("\"state_hash\"");
-    return at == std::string::npos ? std::string("none") : summary.substr(at, 40);
+    return test::summary_state_hash(dir + "/" + out);
   };
   const std::string one = hash("--threads 1", "one");
-  EXPECT_NE(one, "none");
+  EXPECT_NE(one, "(no state_hash)");
   EXPECT_EQ(hash("--threads 2 --share-passes auto", "auto"), one);
   EXPECT_EQ(hash("--threads 2 --share-passes always", "always"), one);
   // The policy's first windows time both ways: some steps ran alone, and the summary says so.

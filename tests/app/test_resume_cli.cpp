@@ -59,11 +59,7 @@ struct RunDir {
   Result polydem(const std::string& args) const {
     return shell(std::string(POLYDEM_BINARY) + " run " + case_path + " --out " + out + " --quiet -var friction 0.5 " + args);
   }
-  std::string hash() const {
-    const std::string s = slurp(out + "/summary.json");
-    const std::size_t at = s.find("\"state_hash\": \"");
-    return at == std::string::npos ? "(no state_hash)" : s.substr(at + 15, 18);
-  }
+  std::string hash() const { return test::summary_state_hash(out); }
   std::vector<std::string> checkpoints() const {  // newest first
     std::vector<std::string> files;
     std::error_code ec;

@@ -1,6 +1,6 @@
 #pragma once
 // For tests that drive the polydem program as a user does: a shell line's output and status,
-// and a file's bytes.
+// a file's bytes, and the state hash a run reported.
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -32,6 +32,14 @@ inline std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The "state_hash" a run wrote into OUT/summary.json ("0x" and 16 hex digits), or
+// "(no state_hash)" when there is none.
+inline std::string summary_state_hash(const std::string& out_dir) {
+  const std::string s = slurp(out_dir + "/summary.json");
+  const std::size_t at = s.find("\"state_hash\": \"");
+  return at == std::string::npos ? "(no state_hash)" : s.substr(at + 15, 18);
 }
 
 }  // namespace polydem::test
