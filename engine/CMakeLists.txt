@@ -19,6 +19,7 @@ add_library(polydem_engine SHARED
   geom/polygon_distance.cpp
   geom/shape_generator.cpp
   geom/polygon_overlap.cpp
+  geom/crossing_overlap.cpp
   sim/simulation.cpp
   sim/stage_table.cpp
   sim/simulation_state.cpp

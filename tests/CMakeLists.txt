@@ -24,6 +24,7 @@ add_executable(polydem_tests
   io/test_checkpoint_format.cpp
   io/test_csv_series.cpp
   geom/test_polygon_distance.cpp
+  geom/test_crossing_overlap.cpp
   app/test_cli.cpp
   app/test_resume_cli.cpp
   cases/test_heptagons_in_box.cpp

@@ -21,7 +21,7 @@ using PairList = std::vector<Pair>;
 
 // The first cache line holds the pair, whether it touches, the force and the torques: what the
 // contact pass copies into the loads (ContactLoad, below) and what outputs read. The 64-byte
-// alignment, which pads the record from 120 to 128 bytes, dates from when the per-body sum read
+// alignment, which pads the record from 124 to 128 bytes, dates from when the per-body sum read
 // the records themselves (it gained 2-4% on 1000-4500 discs then); the sum now reads the loads.
 struct alignas(64) Contact {
   std::uint32_t i = 0, j = 0;
@@ -40,6 +40,9 @@ struct alignas(64) Contact {
   // History, kept while the pair stays a candidate.
   Vec2 tangential_spring{0, 0};
   double old_area = 0;
+  // Written by overlap_area for polygon pairs: where the boundaries crossed (a = body i), the
+  // warm start of the next step's overlap. Only speed depends on it, never the result.
+  CrossingEdges crossing;
 };
 static_assert(sizeof(Contact) == 128 && offsetof(Contact, torque_j) + sizeof(double) <= 64,
               "the fields copied into the loads must share the record's first cache line");

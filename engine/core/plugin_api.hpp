@@ -11,10 +11,10 @@
 namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 6;  // 2: Stage::save_state / load_state; 3: ranged stages;
+inline constexpr int kPluginAbiVersion = 7;  // 2: Stage::save_state / load_state; 3: ranged stages;
                                             // 4: Contact laid out for the per-body sum;
                                             // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap;
-                                            // 6: TaskSystem::set_alone
+                                            // 6: TaskSystem::set_alone; 7: Contact::crossing
 
 extern "C" {
 struct PluginLibrary {

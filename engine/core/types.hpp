@@ -17,6 +17,15 @@ inline Vec2 cross(double omega, const Vec2& r) { return Vec2(-omega * r.y(), ome
 // The vector turned a quarter turn counter-clockwise.
 inline Vec2 perp(const Vec2& a) { return Vec2(-a.y(), a.x()); }
 
+// Where the boundaries of two overlapping convex polygons a and b cross, as edge indices (edge k
+// runs from corner k to corner k + 1): a's boundary enters b where a's edge a_in crosses b's edge
+// b_in, and leaves where a_out crosses b_out. kUnknown when not known. Kept in a contact record
+// as the overlap's warm start (geom/crossing_overlap.hpp), as closest features are the distance's.
+struct CrossingEdges {
+  static constexpr std::uint8_t kUnknown = 0xFF;
+  std::uint8_t a_in = kUnknown, b_in = kUnknown, a_out = kUnknown, b_out = kUnknown;
+};
+
 inline Vec2 rotate(const Vec2& v, double cos_a, double sin_a) {
   return Vec2(cos_a * v.x() - sin_a * v.y(), sin_a * v.x() + cos_a * v.y());
 }

@@ -44,6 +44,7 @@ void clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygon& ou
     in->corners[k] = a.corners[k];
     in->kind[k] = OverlapCorner::A;
     in->edge_on_a[k] = true;
+    in->edge[k] = static_cast<std::uint8_t>(k);
   }
   if (first < 0) return;  // a inside every line of b: a is the overlap
   double side[OverlapPolygon::kMax];  // signed distance (times |d|) to the line, positive inside b
@@ -58,11 +59,12 @@ void clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygon& ou
     }
     if (all_inside) continue;  // the piece left needs no cut here
     next->count = 0;
-    auto emit = [&](const Vec2& p, OverlapCorner kind, bool on_a) {
+    auto emit = [&](const Vec2& p, OverlapCorner kind, bool on_a, std::uint8_t edge) {
       const int k = next->count++;
       next->corners[k] = p;
       next->kind[k] = kind;
       next->edge_on_a[k] = on_a;
+      next->edge[k] = edge;
     };
     for (int k = 0; k < in->count; ++k) {
       const int l = k + 1 == in->count ? 0 : k + 1;
@@ -75,9 +77,10 @@ void clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygon& ou
         const Vec2& p = in->corners[k];
         const Vec2 x = p + (sp / (sp - sq)) * (in->corners[l] - p);
         // Leaving b: the new corner's edge runs along this line of b. Entering: along p -> q.
-        emit(x, made, q_in ? in->edge_on_a[k] : false);
+        if (q_in) emit(x, made, in->edge_on_a[k], in->edge[k]);
+        else emit(x, made, false, static_cast<std::uint8_t>(e));
       }
-      if (q_in) emit(in->corners[l], in->kind[l], in->edge_on_a[l]);
+      if (q_in) emit(in->corners[l], in->kind[l], in->edge_on_a[l], in->edge[l]);
     }
     std::swap(in, next);
   }
@@ -88,6 +91,7 @@ void clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygon& ou
     std::copy_n(in->corners, in->count, out.corners);
     std::copy_n(in->kind, in->count, out.kind);
     std::copy_n(in->edge_on_a, in->count, out.edge_on_a);
+    std::copy_n(in->edge, in->count, out.edge);
   }
 }
 

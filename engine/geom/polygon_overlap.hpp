@@ -9,8 +9,8 @@
 //        |        S1  x------.        S1, S2 (crossings):  kind Crossing
 //        |          / |      |
 //        |   piece /  | ...  |        `edge_on_a`: whether the edge leaving the corner runs
-//        |        x---'      |        along a's boundary (else along b's)
-//        '-------S2----------'
+//        |        x---'      |        along a's boundary (else along b's); `edge`: which edge
+//        '-------S2----------'        of that polygon it runs along (clip_overlap only)
 #include "polygon_distance.hpp"
 
 namespace polydem {
@@ -23,6 +23,7 @@ struct OverlapPolygon {
   Vec2 corners[kMax];
   OverlapCorner kind[kMax];
   bool edge_on_a[kMax];
+  std::uint8_t edge[kMax];
 };
 
 // The overlap of a and b; `out.count` < 3 when they do not overlap in an area.

@@ -109,7 +109,9 @@ TEST(PolygonDistance, WarmStartFollowsSmallMotions) {
     const PolygonDistance fast = closest_feature_distance(a.view(), b.view(), fa, fb);
     const PolygonDistance slow = exhaustive_distance(a.view(), b.view());
     ASSERT_EQ(fast.overlap, slow.overlap) << "step " << step;
-    if (!slow.overlap) ASSERT_NEAR(fast.distance, slow.distance, 1e-12 * slow.distance) << "step " << step;
+    if (!slow.overlap) {
+      ASSERT_NEAR(fast.distance, slow.distance, 1e-12 * slow.distance) << "step " << step;
+    }
     fa = fast.feature_a;
     fb = fast.feature_b;
   }

@@ -6,6 +6,7 @@
 #include "core/world.hpp"
 #include "force/common/stable_timestep.hpp"
 #include "force/common/tangential_spring.hpp"
+#include "geom/crossing_overlap.hpp"
 #include "overlap_area.hpp"
 
 namespace polydem {
@@ -49,15 +50,23 @@ inline double characteristic_length(const Vec2& ri, const Vec2& rj, double radiu
   return std::max(4 * li * lj / (li + lj), 0.05 * std::min(radius_i, radius_j));
 }
 
+// `crossing`: the pair's warm start, updated (polygon pairs). The double clip starts from it;
+// an exact twin clips every time, so that it stays a reference independent of that shortcut.
 template <OverlapPolygonFn Clip>
-OverlapGeometry contact_overlap(const World& w, const Contact& c) {
+OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges& crossing) {
   const ParticleStore& b = w.bodies;
   const Shape& si = w.shapes[b.shape[c.i]];
   const Shape& sj = w.shapes[b.shape[c.j]];
   if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
-    OverlapPolygon overlap;
-    Clip({w.corners.of(c.i), w.corners.count(c.i)}, {w.corners.of(c.j), w.corners.count(c.j)}, overlap);
-    return overlap_geometry(overlap, b.position[c.j] - b.position[c.i]);
+    const PolygonView pi{w.corners.of(c.i), w.corners.count(c.i)}, pj{w.corners.of(c.j), w.corners.count(c.j)};
+    const Vec2 fallback = b.position[c.j] - b.position[c.i];
+    if constexpr (Clip == &clip_overlap) {
+      return warm_overlap_geometry(pi, pj, crossing, fallback);
+    } else {
+      OverlapPolygon overlap;
+      Clip(pi, pj, overlap);
+      return overlap_geometry(overlap, fallback);
+    }
   }
   if (si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc)
     return disc_disc_overlap(si.radius, sj.radius, (b.position[c.j] - b.position[c.i]).norm(), c);
@@ -76,7 +85,7 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
   for (std::size_t k = begin; k < end; ++k) {
     Contact& c = records[k];
     const OverlapGeometry g =
-        c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c) : OverlapGeometry{};
+        c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c, c.crossing) : OverlapGeometry{};
     if (!(g.area > 0)) {
       c.touching = false;  // touching boundaries, or a pair passed on unmeasured that came apart
       c.force = Vec2(0, 0);
@@ -123,7 +132,8 @@ double OverlapAreaForce<Clip>::stored_energy(const World& world) const {
   double e = 0;
   for (const Contact& c : world.contacts.records()) {
     if (!c.touching) continue;
-    const OverlapGeometry g = overlap_area_detail::contact_overlap<Clip>(world, c);
+    CrossingEdges crossing = c.crossing;  // a copy: measuring the energy changes no record
+    const OverlapGeometry g = overlap_area_detail::contact_overlap<Clip>(world, c, crossing);
     if (!(g.area > 0) || !(g.chord > 0)) continue;
     const Vec2 ri = g.centroid - world.bodies.position[c.i], rj = g.centroid - world.bodies.position[c.j];
     const double lc =

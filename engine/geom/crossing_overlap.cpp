@@ -1,0 +1,129 @@
+#include "crossing_overlap.hpp"
+
+namespace polydem {
+
+namespace {
+
+inline int next(int k, int n) { return k + 1 == n ? 0 : k + 1; }
+
+// p's side of the line e0 -> e1, times |e1 - e0|: positive to the left, which is inside for an
+// edge of a counter-clockwise polygon.
+inline double side(const Vec2& e0, const Vec2& e1, const Vec2& p) { return cross(e1 - e0, p - e0); }
+
+// Whether corners c[first], c[first + 1], ... (count of them, indices wrapping) all lie inside
+// or on the polygon p.
+bool corners_inside(const Vec2* c, int n, int first, int count, const PolygonView& p) {
+  for (int s = 0, k = first; s < count; ++s, k = next(k, n)) {
+    for (int e = 0; e < p.count; ++e)
+      if (side(p.corners[e], p.corners[next(e, p.count)], c[k]) < 0) return false;
+  }
+  return true;
+}
+
+// One crossing: edge p0 -> p1 of one polygon enters the other polygon through its edge q0 -> q1.
+// Half-open: p0 strictly outside q's line, p1 inside or on it; q0 inside or on p's line, q1
+// strictly outside. Gives the parameters along both edges (t along p, u along q).
+bool enters(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1, double& t, double& u) {
+  const double s0 = side(q0, q1, p0), s1 = side(q0, q1, p1);
+  if (!(s0 < 0 && s1 >= 0)) return false;
+  const double r0 = side(p0, p1, q0), r1 = side(p0, p1, q1);
+  if (!(r0 >= 0 && r1 < 0)) return false;
+  t = s0 / (s0 - s1);
+  u = r0 / (r0 - r1);
+  return true;
+}
+
+// Adds the edge p -> q (relative to the origin) to twice the area and six times its moment.
+inline void add_edge(const Vec2& p, const Vec2& q, double& twice, Vec2& moment) {
+  const double w = cross(p, q);
+  twice += w;
+  moment += w * (p + q);
+}
+
+}  // namespace
+
+bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const CrossingEdges& at,
+                          const Vec2& fallback_direction, OverlapGeometry& g) {
+  const int n = a.count, m = b.count;
+  if (at.a_in >= n || at.b_in >= m || at.a_out >= n || at.b_out >= m) return false;
+  const Vec2 &a_in0 = a.corners[at.a_in], &a_in1 = a.corners[next(at.a_in, n)];
+  const Vec2 &b_in0 = b.corners[at.b_in], &b_in1 = b.corners[next(at.b_in, m)];
+  const Vec2 &a_out0 = a.corners[at.a_out], &a_out1 = a.corners[next(at.a_out, n)];
+  const Vec2 &b_out0 = b.corners[at.b_out], &b_out1 = b.corners[next(at.b_out, m)];
+  double t1, u1, t2, u2;
+  // S1: a enters b. S2: a leaves b, which is b entering a there.
+  if (!enters(a_in0, a_in1, b_in0, b_in1, t1, u1)) return false;
+  if (!enters(b_out0, b_out1, a_out0, a_out1, u2, t2)) return false;
+  // Both crossings on one edge: the arc between them is that edge's piece when S1 comes first
+  // along it (a's edge cuts a corner of b off); the other way round, the arc would be all the
+  // rest of the polygon, a deep overlap left to the clip.
+  if (at.a_in == at.a_out && !(t1 < t2)) return false;
+  if (at.b_in == at.b_out && !(u2 < u1)) return false;
+  const int a_arc = (at.a_out - at.a_in + n) % n;  // a's corners a_in + 1 .. a_out, inside b
+  const int b_arc = (at.b_in - at.b_out + m) % m;  // b's corners b_out + 1 .. b_in, inside a
+  if (!corners_inside(a.corners, n, next(at.a_in, n), a_arc, b)) return false;
+  if (!corners_inside(b.corners, m, next(at.b_out, m), b_arc, a)) return false;
+
+  // The overlap polygon S1, a's arc, S2, b's arc, counter-clockwise; moments about S1.
+  const Vec2 s1 = a_in0 + t1 * (a_in1 - a_in0);
+  const Vec2 s2 = a_out0 + t2 * (a_out1 - a_out0);
+  double twice = 0;
+  Vec2 moment(0, 0);
+  Vec2 p(0, 0);  // S1 - S1
+  for (int s = 0, k = next(at.a_in, n); s < a_arc; ++s, k = next(k, n)) {
+    const Vec2 q = a.corners[k] - s1;
+    add_edge(p, q, twice, moment);
+    p = q;
+  }
+  const Vec2 chord = s2 - s1;
+  add_edge(p, chord, twice, moment);
+  p = chord;
+  for (int s = 0, k = next(at.b_out, m); s < b_arc; ++s, k = next(k, m)) {
+    const Vec2 q = b.corners[k] - s1;
+    add_edge(p, q, twice, moment);
+    p = q;
+  }
+  // The closing edge back to S1 (the origin) adds nothing.
+  g = OverlapGeometry{};
+  const double area = 0.5 * twice;
+  if (!(area > 0)) return true;  // touching boundaries: no overlap area
+  g.area = area;
+  g.centroid = s1 + moment / (6.0 * area);
+  // Both pieces share the chord, so the normal is the chord's, towards a's arc (into b).
+  const double length = chord.norm();
+  g.chord = length;
+  if (length > 0) g.normal = Vec2(chord.y() / length, -chord.x() / length);
+  else if (fallback_direction.norm() > 0) g.normal = fallback_direction.normalized();
+  return true;
+}
+
+bool crossing_edges_of(const OverlapPolygon& p, CrossingEdges& at) {
+  at = CrossingEdges{};
+  int in = -1, out = -1, crossings = 0;
+  for (int k = 0; k < p.count; ++k) {
+    if (p.kind[k] != OverlapCorner::Crossing) continue;
+    ++crossings;
+    (p.edge_on_a[k] ? in : out) = k;
+  }
+  if (crossings != 2 || in < 0 || out < 0) return false;
+  // Each crossing's edge leaves along one polygon; the one before it arrives along the other.
+  const int before_in = in == 0 ? p.count - 1 : in - 1, before_out = out == 0 ? p.count - 1 : out - 1;
+  if (p.edge_on_a[before_in] || !p.edge_on_a[before_out]) return false;
+  at.a_in = p.edge[in];
+  at.b_in = p.edge[before_in];
+  at.a_out = p.edge[before_out];
+  at.b_out = p.edge[out];
+  return true;
+}
+
+OverlapGeometry warm_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
+                                      const Vec2& fallback_direction) {
+  OverlapGeometry g;
+  if (overlap_at_crossings(a, b, at, fallback_direction, g)) return g;
+  OverlapPolygon clipped;
+  clip_overlap(a, b, clipped);
+  if (crossing_edges_of(clipped, at) && overlap_at_crossings(a, b, at, fallback_direction, g)) return g;
+  return overlap_geometry(clipped, fallback_direction);
+}
+
+}  // namespace polydem
