@@ -44,10 +44,14 @@ inline OverlapGeometry disc_face_overlap(double r, double depth, const Contact& 
   return g;
 }
 
-// L_c = 4 r_i r_j / (r_i + r_j), kept away from zero for a contact at a centre of mass.
-inline double characteristic_length(const Vec2& ri, const Vec2& rj, double radius_i, double radius_j) {
+// 1 / L_c, L_c = 4 r_i r_j / (r_i + r_j), kept away from zero (at least a twentieth of the
+// smaller radius) for a contact at a centre of mass. The inverse, in one division, because the
+// law divides by L_c twice; roots and divisions in a chain were most of the law's own time.
+inline double inverse_characteristic_length(const Vec2& ri, const Vec2& rj, double radius_i, double radius_j) {
   const double li = ri.norm(), lj = rj.norm();
-  return std::max(4 * li * lj / (li + lj), 0.05 * std::min(radius_i, radius_j));
+  const double floor = 0.05 * std::min(radius_i, radius_j);
+  const double sum = li + lj, product = 4 * li * lj;
+  return product > floor * sum ? sum / product : 1 / floor;
 }
 
 // `crossing`: the pair's warm start, updated (polygon pairs). The double clip starts from it;
@@ -79,9 +83,10 @@ template <OverlapPolygonFn Clip>
 void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std::size_t end) {
   const ParticleStore& b = world.bodies;
   std::vector<Contact>& records = world.contacts.records();
-  const double dt = world.dt;
+  const double dt = world.dt, inv_dt = 1 / dt;
   const bool update = !world.setup_pass;
   const double kt = 2.0 / 7.0 * p_.modulus;
+  const double tangential_damping = p_.tangential_damping ? p_.damping * std::sqrt(2.0 / 7.0) : 0.0;
   for (std::size_t k = begin; k < end; ++k) {
     Contact& c = records[k];
     const OverlapGeometry g =
@@ -99,16 +104,16 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
     const std::uint32_t i = c.i, j = c.j;
     const Vec2 ri = g.centroid - b.position[i];
     const Vec2 rj = g.centroid - b.position[j];
-    const double lc = overlap_area_detail::characteristic_length(ri, rj, b.radius[i], b.radius[j]);
-    const double reduced_mass = 1.0 / (b.inv_mass[i] + b.inv_mass[j]);
-    const double elastic = p_.modulus * g.area / lc;
-    const double area_rate = (g.area - c.old_area) / dt;
-    const double damping = p_.damping * std::sqrt(reduced_mass * p_.modulus) * area_rate / lc;
+    const double inv_lc = overlap_area_detail::inverse_characteristic_length(ri, rj, b.radius[i], b.radius[j]);
+    const double root_m_e = std::sqrt(p_.modulus / (b.inv_mass[i] + b.inv_mass[j]));  // sqrt(m_eff E)
+    const double elastic = p_.modulus * g.area * inv_lc;
+    const double area_rate = (g.area - c.old_area) * inv_dt;
+    const double damping = p_.damping * root_m_e * area_rate * inv_lc;
     const double fn = std::max(0.0, elastic + damping);
     const Vec2& n = g.normal;
     const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
     const Vec2 vt = v_rel - v_rel.dot(n) * n;
-    const double ct = p_.tangential_damping ? p_.damping * std::sqrt(reduced_mass * kt) : 0.0;
+    const double ct = tangential_damping * root_m_e;  // gamma sqrt(m_eff kt), kt = 2/7 E
     const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, kt, ct, p_.friction * fn, update);
     if (update) c.old_area = g.area;
     const Vec2 f = fn * n + ft;  // on j
@@ -136,9 +141,9 @@ double OverlapAreaForce<Clip>::stored_energy(const World& world) const {
     const OverlapGeometry g = overlap_area_detail::contact_overlap<Clip>(world, c, crossing);
     if (!(g.area > 0) || !(g.chord > 0)) continue;
     const Vec2 ri = g.centroid - world.bodies.position[c.i], rj = g.centroid - world.bodies.position[c.j];
-    const double lc =
-        overlap_area_detail::characteristic_length(ri, rj, world.bodies.radius[c.i], world.bodies.radius[c.j]);
-    e += 0.5 * (p_.modulus * g.area / lc) * (g.area / g.chord) + 0.5 * kt * c.tangential_spring.squaredNorm();
+    const double inv_lc =
+        overlap_area_detail::inverse_characteristic_length(ri, rj, world.bodies.radius[c.i], world.bodies.radius[c.j]);
+    e += 0.5 * (p_.modulus * g.area * inv_lc) * (g.area / g.chord) + 0.5 * kt * c.tangential_spring.squaredNorm();
   }
   return e;
 }
