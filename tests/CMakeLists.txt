@@ -25,6 +25,7 @@ add_executable(polydem_tests
   io/test_csv_series.cpp
   geom/test_polygon_distance.cpp
   geom/test_crossing_overlap.cpp
+  geom/test_sin_cos.cpp
   app/test_cli.cpp
   app/test_resume_cli.cpp
   cases/test_heptagons_in_box.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "stages.hpp"
+#include "../geom/sin_cos.hpp"
 #include "world.hpp"
 #include "../sched/task_system.hpp"
 
@@ -48,7 +49,8 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
       boxes_[i] = {x - r, x + r};
       continue;
     }
-    const double c = std::cos(b.angle[i]), s = std::sin(b.angle[i]);
+    double s, c;
+    sin_cos(b.angle[i], s, c);
     Vec2* out = corners_.data() + offset_[i];
     for (std::size_t k = 0; k < shape.vertices.size(); ++k) out[k] = x + rotate(shape.vertices[k], c, s);
     Box box{out[0], out[0]};

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sin_cos.hpp"
+
 namespace polydem {
 
 Box bounding_box(const Shape& shape, const Vec2& position, double angle) {
@@ -9,7 +11,8 @@ Box bounding_box(const Shape& shape, const Vec2& position, double angle) {
     const Vec2 r(shape.radius, shape.radius);
     return {position - r, position + r};
   }
-  const double c = std::cos(angle), s = std::sin(angle);
+  double s, c;
+  sin_cos(angle, s, c);  // as the corners are posed (posed_corners.cpp)
   Box box{position + rotate(shape.vertices[0], c, s), position + rotate(shape.vertices[0], c, s)};
   for (const Vec2& v : shape.vertices) {
     const Vec2 p = position + rotate(v, c, s);

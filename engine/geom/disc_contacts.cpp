@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include "sin_cos.hpp"
 #include <limits>
 
 namespace polydem {
@@ -17,7 +19,8 @@ ContactGeometry disc_disc(const Vec2& ca, double ra, const Vec2& cb, double rb) 
 
 ContactGeometry disc_polygon(const Vec2& center, double radius, const Shape& poly, const Vec2& position,
                              double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  double s, c;
+  sin_cos(angle, s, c);  // as the corners are posed (posed_corners.cpp)
   // The disc centre in the polygon's body frame.
   const Vec2 q = rotate(center - position, c, -s);
   const std::size_t m = poly.vertices.size();
