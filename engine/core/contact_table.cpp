@@ -20,6 +20,7 @@ void ContactTable::structure_changed() {
   for (std::size_t k = 0; k < records_.size(); ++k) keys_[k] = {records_[k].i, records_[k].j};
   loads_.resize(records_.size());
   indexed_bodies_ = static_cast<std::size_t>(-1);
+  ++key_version_;
 }
 
 void ContactTable::copy_loads(std::size_t begin, std::size_t end) {
@@ -49,6 +50,7 @@ bool ContactTable::stage(const PairList& pairs) {
   reserve_with_headroom(loads_, pairs.size());
   loads_.resize(pairs.size());
   indexed_bodies_ = static_cast<std::size_t>(-1);
+  ++key_version_;
   return true;
 }
 

@@ -74,6 +74,10 @@ class ContactTable {
   // old -> new map (monotone, so the order stays canonical).
   void remap(const std::vector<std::uint32_t>& old_to_new);
 
+  // Counts the changes of the pair set (stage, update, replace, remap), so that a caller can
+  // tell the table still holds the set it staged last.
+  std::uint64_t key_version() const { return key_version_; }
+
   std::vector<Contact>& records() { return records_; }
   const std::vector<Contact>& records() const { return records_; }
   std::size_t size() const { return records_.size(); }
@@ -107,6 +111,7 @@ class ContactTable {
   std::vector<BodyContact> by_body_;
   // The per-body index matches records_ for this many bodies; SIZE_MAX when it must be rebuilt.
   std::size_t indexed_bodies_ = static_cast<std::size_t>(-1);
+  std::uint64_t key_version_ = 0;
 };
 
 }  // namespace polydem

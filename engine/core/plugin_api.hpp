@@ -14,7 +14,9 @@ namespace polydem {
 inline constexpr int kPluginAbiVersion = 7;  // 2: Stage::save_state / load_state; 3: ranged stages;
                                             // 4: Contact laid out for the per-body sum;
                                             // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap;
-                                            // 6: TaskSystem::set_alone; 7: Contact::crossing
+                                            // 6: TaskSystem::set_alone; 7: Contact::crossing,
+                                            // Broadphase::current_pairs and boxes_posed,
+                                            // ContactTable::key_version
 
 extern "C" {
 struct PluginLibrary {

@@ -56,6 +56,21 @@ class Stage {
 class Broadphase : public Stage {
  public:
   virtual void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) = 0;
+  // What the engine's step calls: the pair set, without a copy where the broadphase keeps one.
+  // `changed` false promises the very set the previous call gave (a sort that was skipped), so
+  // the contact table need not compare it again. The default runs find_pairs into `scratch`.
+  struct Found {
+    const PairList* pairs;
+    bool changed;
+  };
+  virtual Found current_pairs(const World& world, TaskSystem& tasks, PairList& scratch) {
+    find_pairs(world, tasks, scratch);
+    return {&scratch, true};
+  }
+  // Called by the engine's step on every range of bodies it has just posed, in the pass that
+  // poses them (while their boxes are in cache), before this step's current_pairs: ranges in
+  // any order, on any thread, at once. Default: nothing.
+  virtual void boxes_posed(const World& /*world*/, std::size_t /*begin*/, std::size_t /*end*/) {}
 };
 
 // For every record in world.contacts: distance, normal, contact point, touching flag. (A polygon

@@ -289,8 +289,13 @@ double Simulation::heap_agitation() const {
 }
 
 void Simulation::compute_forces() {
-  broadphase_->find_pairs(world_, tasks_, pairs_);
-  const bool changed = world_.contacts.stage(pairs_);
+  // A pair set the broadphase did not change, which the table was staged with last (nothing
+  // renumbered or restored it since), needs no compare: at 64 000 discs the copy and compare
+  // of an unchanged set took 0.4 ms a step, serial.
+  const Broadphase::Found found = broadphase_->current_pairs(world_, tasks_, pairs_);
+  ContactTable& table = world_.contacts;
+  const bool changed = (found.changed || table.key_version() != staged_keys_) && table.stage(*found.pairs);
+  staged_keys_ = table.key_version();
   timers_.lap(StagePart::Broadphase);
   // Block by block: the contact table carries each record's history over to the new pair set,
   // the narrowphase detects, the force law loads, all while the block is in one core's cache,
@@ -318,7 +323,10 @@ void Simulation::step() {
   // same worker while it is in cache.
   const std::uint64_t posed_layout = world_.corners.prepare(world_);
   const auto predict = [&](std::size_t begin, std::size_t end) { integrator_->predict_range(world_, begin, end); };
-  const auto pose = [&](std::size_t begin, std::size_t end) { world_.corners.update_range(world_, begin, end); };
+  const auto pose = [&](std::size_t begin, std::size_t end) {
+    world_.corners.update_range(world_, begin, end);
+    broadphase_->boxes_posed(world_, begin, end);
+  };
   fused_pass(tasks_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
              {kernel(StagePart::Predict, predict), kernel(StagePart::Broadphase, pose)});
   for (auto& b : boundaries_) b->update(world_);

@@ -154,7 +154,8 @@ class Simulation {
     Stage* stage;
   };
   std::vector<StageSlot> slots_;
-  PairList pairs_;
+  PairList pairs_;                  // the broadphase's scratch, if it keeps no set of its own
+  std::uint64_t staged_keys_ = ~0ull;  // the contact table's key_version after the last stage
   std::size_t checked_bodies_ = 0;  // body count when the time step was last checked
   bool warned_timestep_ = false;
   bool observed_start_ = false;

@@ -92,9 +92,9 @@ void SweepAndPrune::grow_boxes(const World& world) {
   for (std::size_t i = 0; i < tight.size(); ++i) boxes_[i] = {tight[i].lo - grow, tight[i].hi + grow};
 }
 
-bool SweepAndPrune::every_box_inside(const World& world) const {
+bool SweepAndPrune::boxes_inside(const World& world, std::size_t begin, std::size_t end) const {
   const std::vector<Box>& tight = world.corners.boxes();
-  for (std::size_t i = 0; i < bodies_; ++i) {
+  for (std::size_t i = begin; i < std::min(end, bodies_); ++i) {
     const Box& t = tight[i];
     const Box& g = boxes_[i];
     if (t.lo.x() < g.lo.x() || t.lo.y() < g.lo.y() || t.hi.x() > g.hi.x() || t.hi.y() > g.hi.y()) return false;
@@ -103,19 +103,28 @@ bool SweepAndPrune::every_box_inside(const World& world) const {
 }
 
 void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
+  pairs = *current_pairs(world, tasks, pairs).pairs;
+}
+
+void SweepAndPrune::boxes_posed(const World& world, std::size_t begin, std::size_t end) {
+  if (!boxes_inside(world, begin, end)) box_left_.store(true, std::memory_order_relaxed);
+  checked_.fetch_add(end - begin, std::memory_order_relaxed);
+}
+
+Broadphase::Found SweepAndPrune::current_pairs(const World& world, TaskSystem& tasks, PairList&) {
+  // Whether boxes_posed saw every body since the last call (the engine's step), and what it saw.
+  const bool all_checked = checked_.exchange(0, std::memory_order_relaxed) == world.bodies.size();
+  const bool box_left = box_left_.exchange(false, std::memory_order_relaxed);
   if (removal_version_ != world.bodies.removal_version() || world.bodies.size() < bodies_) {
     removal_version_ = world.bodies.removal_version();
     grow_boxes(world);
     rebuild(world);
-    pairs = candidates_;
-    return;
+    return {&candidates_, true};
   }
   // Nothing came and nothing left its grown box: the pair set is what it was. (With skin 0 this
   // holds only when nothing moved, and the sort would find no swap either.)
-  if (world.bodies.size() == bodies_ && every_box_inside(world)) {
-    pairs = candidates_;
-    return;
-  }
+  if (world.bodies.size() == bodies_ && (all_checked ? !box_left : boxes_inside(world, 0, bodies_)))
+    return {&candidates_, false};
   grow_boxes(world);
   append_new_bodies(world);
   tasks.parallel_for(2, 1, [&](std::size_t begin, std::size_t end, unsigned) {
@@ -135,7 +144,7 @@ void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& 
   }
   merged_.insert(merged_.end(), candidates_.begin() + static_cast<std::ptrdiff_t>(c), candidates_.end());
   candidates_.swap(merged_);
-  pairs = candidates_;
+  return {&candidates_, true};
 }
 
 }  // namespace polydem

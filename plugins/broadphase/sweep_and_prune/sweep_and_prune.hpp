@@ -18,6 +18,7 @@
 // candidate that does not touch gets none, and every contact law forgets a contact's history
 // when it stops touching, not when it stops being a candidate. skin 0: exactly the overlapping
 // boxes (the brute_force twin's set), sorted every step something moved.
+#include <atomic>
 #include <vector>
 
 #include "core/stages.hpp"
@@ -29,6 +30,10 @@ class SweepAndPrune final : public Broadphase {
  public:
   explicit SweepAndPrune(double skin = 0) : skin_(skin) {}
   void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) override;
+  Found current_pairs(const World& world, TaskSystem& tasks, PairList& scratch) override;
+  // Checks the posed boxes against the grown ones in the posing pass, so that current_pairs
+  // need not (serially: 0.2 ms a step at 64 000 discs).
+  void boxes_posed(const World& world, std::size_t begin, std::size_t end) override;
 
  private:
   struct Bound {
@@ -40,7 +45,7 @@ class SweepAndPrune final : public Broadphase {
   void append_new_bodies(const World& world);
   void sort_axis(int axis, const World& world, PairList& touched);
   void grow_boxes(const World& world);
-  bool every_box_inside(const World& world) const;
+  bool boxes_inside(const World& world, std::size_t begin, std::size_t end) const;
 
   double skin_;
   std::vector<Box> boxes_;  // the bodies' boxes grown by the skin, as of the last sort
@@ -48,6 +53,9 @@ class SweepAndPrune final : public Broadphase {
   PairList touched_[2], candidates_, merged_;
   std::size_t bodies_ = 0;
   std::uint64_t removal_version_ = ~0ull;
+  // Since the last current_pairs: bodies boxes_posed has checked, and whether a box had left.
+  std::atomic<std::size_t> checked_{0};
+  std::atomic<bool> box_left_{false};
 };
 
 }  // namespace polydem

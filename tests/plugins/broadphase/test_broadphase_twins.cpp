@@ -22,10 +22,8 @@ void add_random_body(World& w, Rng& rng) {
   w.bodies.add(body, w.shapes, 0);
 }
 
-void check_against_brute_force(Broadphase& fast, unsigned threads, int steps) {
-  World w;
-  Rng rng(31);
-  // Two fixed walls, overlapping each other (never a pair) and many bodies.
+// Two fixed walls, overlapping each other (never a pair), and 300 bodies.
+void fill_world(World& w, Rng& rng) {
   for (const auto& [lo, hi] : {std::pair{Vec2(-0.1, -0.1), Vec2(1.1, 0)}, std::pair{Vec2(-0.1, -0.1), Vec2(0, 1.1)}}) {
     NewBody wall;
     Vec2 centroid;
@@ -35,6 +33,12 @@ void check_against_brute_force(Broadphase& fast, unsigned threads, int steps) {
     w.bodies.add(wall, w.shapes, 0);
   }
   for (int k = 0; k < 300; ++k) add_random_body(w, rng);
+}
+
+void check_against_brute_force(Broadphase& fast, unsigned threads, int steps) {
+  World w;
+  Rng rng(31);
+  fill_world(w, rng);
   ThreadPoolTaskSystem tasks(threads);
   BruteForceBroadphase reference;
   PairList expected, got;
@@ -69,6 +73,42 @@ TEST(SweepAndPrune, SamePairsAsBruteForceEveryStep) {
     SweepAndPrune sap;
     check_against_brute_force(sap, threads, 3000);
   }
+}
+
+// The posing pass's box check (boxes_posed) stands in for the serial one: two sweeps with a
+// skin, one told of every posed range (in scrambled order, as threads would tell it), one not,
+// give the same pairs and the same `changed` at every step; an unchanged set is the last one;
+// and both the skipped and the sorted steps happen.
+TEST(SweepAndPrune, BoxesCheckedWhilePosedGiveTheSamePairs) {
+  World w;
+  Rng rng(32);
+  fill_world(w, rng);
+  ThreadPoolTaskSystem tasks(1);
+  SweepAndPrune told(0.004), untold(0.004);
+  PairList scratch, last;
+  int skipped = 0, sorted = 0;
+  for (int step = 0; step < 600; ++step) {
+    ParticleStore& b = w.bodies;
+    if (step % 3 == 0) {
+      for (std::size_t i = 0; i < b.size(); ++i)
+        if (!b.fixed(i)) b.position[i] += Vec2(rng.uniform(-0.003, 0.003), rng.uniform(-0.003, 0.003));
+    }
+    if (step % 50 == 7) add_random_body(w, rng);
+    w.corners.update(w, tasks);
+    for (std::size_t end = b.size(); end > 0; end -= std::min<std::size_t>(end, 37))
+      told.boxes_posed(w, end - std::min<std::size_t>(end, 37), end);
+    const Broadphase::Found a = told.current_pairs(w, tasks, scratch);
+    const Broadphase::Found c = untold.current_pairs(w, tasks, scratch);
+    ASSERT_EQ(*a.pairs, *c.pairs) << "step " << step;
+    ASSERT_EQ(a.changed, c.changed) << "step " << step;
+    if (!a.changed) {
+      ASSERT_EQ(*a.pairs, last) << "step " << step;
+    }
+    (a.changed ? sorted : skipped) += 1;
+    last = *a.pairs;
+  }
+  EXPECT_GT(skipped, 100);
+  EXPECT_GT(sorted, 100);
 }
 
 TEST(CellList, SamePairsAsBruteForceEveryStep) {
