@@ -33,3 +33,7 @@ add_library(polydem_engine SHARED
 )
 target_include_directories(polydem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(polydem_engine PUBLIC Eigen3::Eigen Boost::thread Threads::Threads ${CMAKE_DL_LIBS})
+# The engine's own calls to its exported functions (warm_overlap_geometry to overlap_at_crossings,
+# the step to the contact table) may be inlined: no plugin replaces an engine symbol, and without
+# this flag GCC must assume one might, for every call inside a shared library.
+target_compile_options(polydem_engine PRIVATE -fno-semantic-interposition)
