@@ -55,6 +55,11 @@ void ThreadPoolTaskSystem::finish_block() {
 
 void ThreadPoolTaskSystem::work_on(std::uint32_t generation, unsigned worker) {
   const unsigned workers = this->workers();
+  // One clock read a block: each block's time runs from the end of the one before (the claim in
+  // between is a few nanoseconds), and is added before the block is reported finished, so the
+  // caller never reads a sum still growing.
+  Clock::time_point start{};
+  bool started = false;
   for (unsigned k = 0; k < workers; ++k) {
     const unsigned segment = (worker + k) % workers;  // own segment first, then the others'
     std::size_t block;
@@ -65,7 +70,10 @@ void ThreadPoolTaskSystem::work_on(std::uint32_t generation, unsigned worker) {
         const RangeFn& fn = *fn_.load(std::memory_order_relaxed);
         const std::size_t n = n_.load(std::memory_order_relaxed), grain = grain_.load(std::memory_order_relaxed);
         const std::size_t begin = block * grain;
-        const auto start = Clock::now();
+        if (!started) {
+          start = Clock::now();
+          started = true;
+        }
         try {
           fn(begin, std::min(n, begin + grain), worker);
         } catch (...) {
@@ -73,7 +81,11 @@ void ThreadPoolTaskSystem::work_on(std::uint32_t generation, unsigned worker) {
           if (!error_) error_ = std::current_exception();
           failed_.store(true, std::memory_order_relaxed);  // skip what is left
         }
-        busy_[worker].seconds += seconds_since(start);
+        const auto now = Clock::now();
+        busy_[worker].seconds += std::chrono::duration<double>(now - start).count();
+        start = now;
+      } else {
+        started = false;  // the job failed: skipped blocks are not work
       }
       finish_block();
     }

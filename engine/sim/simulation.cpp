@@ -32,25 +32,24 @@ PassKernel kernel(StagePart part, const F& f) {
 // as the pass's first item, beside the blocks: work that needs no block's results.
 void fused_pass(TaskSystem& tasks, StageTimers& timers, std::vector<PassClock>& clocks, std::size_t n,
                 std::size_t grain, std::initializer_list<PassKernel> kernels, const PassKernel* side = nullptr) {
-  using Clock = std::chrono::steady_clock;
   if (kernels.size() + (side ? 1 : 0) > PassClock::kParts) throw std::logic_error("fused_pass: too many kernels");
   clocks.assign(tasks.workers(), PassClock{});
   const std::size_t skip = side ? 1 : 0, items = TaskSystem::block_count(n, grain) + skip;
   // One item per block, so the blocks are exactly those of parallel_for(n, grain).
   tasks.parallel_for(items, 1, [&](std::size_t first, std::size_t last, unsigned worker) {
     for (std::size_t item = first; item < last; ++item) {
-      auto start = Clock::now();
+      std::uint64_t start = PassClock::now();
       if (item < skip) {
         side->call(side->callable, 0, 0);
-        clocks[worker].seconds[kernels.size()] += std::chrono::duration<double>(Clock::now() - start).count();
+        clocks[worker].ticks[kernels.size()] += static_cast<double>(PassClock::now() - start);
         continue;
       }
       const std::size_t begin = (item - skip) * grain, end = std::min(n, begin + grain);
       std::size_t k = 0;
       for (const PassKernel& kernel : kernels) {
         kernel.call(kernel.callable, begin, end);
-        const auto now = Clock::now();
-        clocks[worker].seconds[k++] += std::chrono::duration<double>(now - start).count();
+        const std::uint64_t now = PassClock::now();
+        clocks[worker].ticks[k++] += static_cast<double>(now - start);
         start = now;
       }
     }
@@ -59,12 +58,12 @@ void fused_pass(TaskSystem& tasks, StageTimers& timers, std::vector<PassClock>& 
   const std::size_t parts = kernels.size() + skip;
   double total = 0;
   for (const PassClock& c : clocks)
-    for (std::size_t k = 0; k < parts; ++k) total += c.seconds[k];
+    for (std::size_t k = 0; k < parts; ++k) total += c.ticks[k];
   std::size_t k = 0;
   auto share = [&](StagePart part) {
-    double seconds = 0;
-    for (const PassClock& c : clocks) seconds += c.seconds[k];
-    shares[k++] = {part, total > 0 ? seconds / total : 1.0 / static_cast<double>(parts)};
+    double ticks = 0;
+    for (const PassClock& c : clocks) ticks += c.ticks[k];
+    shares[k++] = {part, total > 0 ? ticks / total : 1.0 / static_cast<double>(parts)};
   };
   for (const PassKernel& kernel : kernels) share(kernel.part);
   if (side) share(side->part);

@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdint>
+#if defined(__x86_64__) || defined(__i386__)
+#include <x86intrin.h>
+#endif
 
 #include "../sched/task_system.hpp"
 
@@ -16,10 +20,21 @@ inline constexpr const char* kStagePartNames[kStageParts] = {
     "predict", "sources", "broadphase", "narrowphase", "force", "sum", "correct", "observe"};
 
 // What the blocks of a pass that runs several parts fused measured of each, per worker (a
-// cache line each, so that two workers never write one line).
+// cache line each, so that two workers never write one line), in ticks: only their ratios are
+// used, to share the pass's time among its parts.
 struct alignas(64) PassClock {
   static constexpr std::size_t kParts = 4;
-  double seconds[kParts] = {};
+  double ticks[kParts] = {};
+  // The processor's time-stamp counter where there is one: 11 ns a read on this project's VM
+  // against 28 for steady_clock, and a fused pass reads it after every kernel of every block
+  // (with steady_clock those reads were 3% of a 4500-disc step).
+  static std::uint64_t now() {
+#if defined(__x86_64__) || defined(__i386__)
+    return __rdtsc();
+#else
+    return static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
+  }
 };
 
 class StageTimers {
