@@ -8,15 +8,6 @@
 
 namespace polydem {
 
-ContactGeometry disc_disc(const Vec2& ca, double ra, const Vec2& cb, double rb) {
-  const Vec2 d = cb - ca;
-  const double r = d.norm();
-  // Coincident centres have no direction; any unit normal is as good as another.
-  const Vec2 n = r > 0 ? Vec2(d / r) : Vec2(1, 0);
-  const double gap = r - ra - rb;
-  return {gap, n, ca + (ra + 0.5 * gap) * n};
-}
-
 ContactGeometry disc_polygon(const Vec2& center, double radius, const Shape& poly, const Vec2& position,
                              double angle) {
   double s, c;

@@ -13,7 +13,16 @@ struct ContactGeometry {
   Vec2 point;
 };
 
-ContactGeometry disc_disc(const Vec2& center_a, double radius_a, const Vec2& center_b, double radius_b);
+// Inline: the narrowphase's loop over disc pairs calls it for every candidate, from a plugin,
+// and as a library call it was a tenth of a disc step.
+inline ContactGeometry disc_disc(const Vec2& center_a, double radius_a, const Vec2& center_b, double radius_b) {
+  const Vec2 d = center_b - center_a;
+  const double r = d.norm();
+  // Coincident centres have no direction; any unit normal is as good as another.
+  const Vec2 n = r > 0 ? Vec2(d / r) : Vec2(1, 0);
+  const double gap = r - radius_a - radius_b;
+  return {gap, n, center_a + (radius_a + 0.5 * gap) * n};
+}
 
 // Disc (centre, radius) against a convex polygon shape at `position`, turned by `angle`.
 // Checks every edge: O(corners), the exhaustive reference.
