@@ -40,15 +40,16 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
   for (std::size_t i = begin; i < end; ++i) {
     const Shape& shape = world.shapes[b.shape[i]];
     const Vec2& x = b.position[i];
-    motion_[i] = fresh_ ? std::numeric_limits<double>::infinity()
-                        : (x - last_position_[i]).norm() + shape.radius * std::abs(b.angle[i] - last_angle_[i]);
-    last_position_[i] = x;
-    last_angle_[i] = b.angle[i];
     if (shape.vertices.empty()) {
+      motion_[i] = std::numeric_limits<double>::infinity();
       const Vec2 r(shape.radius, shape.radius);
       boxes_[i] = {x - r, x + r};
       continue;
     }
+    motion_[i] = fresh_ ? std::numeric_limits<double>::infinity()
+                        : (x - last_position_[i]).norm() + shape.radius * std::abs(b.angle[i] - last_angle_[i]);
+    last_position_[i] = x;
+    last_angle_[i] = b.angle[i];
     double s, c;
     sin_cos(b.angle[i], s, c);
     Vec2* out = corners_.data() + offset_[i];

@@ -27,8 +27,9 @@ class PosedCorners {
   const std::vector<Box>& boxes() const { return boxes_; }
   // How far any point of the body can have moved since the pose before this one:
   // |x - x_before| + R |angle - angle_before|, R the bounding radius (a chord is no longer than
-  // its arc). Infinite after a change of layout, when there is no pose before to compare with.
-  // Lets a narrowphase keep a separated pair apart without measuring it (the gap it had,
+  // its arc). Infinite after a change of layout, when there is no pose before to compare with,
+  // and for discs, whose pairs are measured in closed form every step anyway (the root it
+  // takes was a sixth of posing a disc). Lets a narrowphase keep a separated pair apart without measuring it (the gap it had,
   // less both bodies' motion, is still a gap).
   double motion(std::size_t body) const { return motion_[body]; }
 
