@@ -29,8 +29,8 @@ class PosedCorners {
   // |x - x_before| + R |angle - angle_before|, R the bounding radius (a chord is no longer than
   // its arc). Infinite after a change of layout, when there is no pose before to compare with,
   // and for discs, whose pairs are measured in closed form every step anyway (the root it
-  // takes was a sixth of posing a disc). Lets a narrowphase keep a separated pair apart without measuring it (the gap it had,
-  // less both bodies' motion, is still a gap).
+  // takes was a sixth of posing a disc). Lets a narrowphase keep a separated pair apart
+  // without measuring it (the gap it had, less both bodies' motion, is still a gap).
   double motion(std::size_t body) const { return motion_[body]; }
 
  private:
