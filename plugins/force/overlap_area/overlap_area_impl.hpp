@@ -54,8 +54,16 @@ inline double inverse_characteristic_length(const Vec2& ri, const Vec2& rj, doub
   return product > floor * sum ? sum / product : 1 / floor;
 }
 
-// `crossing`: the pair's warm start, updated (polygon pairs). The double clip starts from it;
-// an exact twin clips every time, so that it stays a reference independent of that shortcut.
+// Whether the overlap starts from the last step's crossings: for the double clip, not for an
+// exact twin, which clips every time so that it stays a reference independent of that shortcut.
+// A template match, not `Clip == &clip_overlap`: under the sanitizers GCC does not take a
+// comparison of two functions' addresses for a constant expression.
+template <OverlapPolygonFn Clip>
+inline constexpr bool kWarmStarted = false;
+template <>
+inline constexpr bool kWarmStarted<&clip_overlap> = true;
+
+// `crossing`: the pair's warm start, updated (polygon pairs, kWarmStarted clips).
 template <OverlapPolygonFn Clip>
 OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges& crossing) {
   const ParticleStore& b = w.bodies;
@@ -64,7 +72,7 @@ OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges&
   if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
     const PolygonView pi{w.corners.of(c.i), w.corners.count(c.i)}, pj{w.corners.of(c.j), w.corners.count(c.j)};
     const Vec2 fallback = b.position[c.j] - b.position[c.i];
-    if constexpr (Clip == &clip_overlap) {
+    if constexpr (kWarmStarted<Clip>) {
       return warm_overlap_geometry(pi, pj, crossing, fallback);
     } else {
       OverlapPolygon overlap;
