@@ -8,8 +8,8 @@
 //        |     S1    |            is a's arc S1 -> S2 (a's corners inside b) and b's arc
 //        |   .-x--.  |            S2 -> S1 (b's corners inside a).
 //        |  /  |   \ |
-//        '-x---'    \|            Checked exactly: both pairs of edges cross, a's arc lies in b
-//         S2   b     '            and b's arc in a. By convexity, a and b then overlap in
+//        '-x---'    \|            Checked, not assumed: both pairs of edges cross, a's arc lies
+//         S2   b     '            in b and b's arc in a. By convexity, a and b then overlap in
 //                                 that polygon and nowhere else (the chord S1 S2 splits each).
 //
 // The result depends on the geometry only, never on the warm start: the same overlap comes out

@@ -1,10 +1,11 @@
 #pragma once
 // sin and cos of one angle at once, for posing every polygon's corners every step: libm's
-// sincos was 9% of a 4500-heptagon step, most of it the general argument reduction. This one
-// reduces by pi/2 in three 33-bit parts (exact products for |k| < 2^20, the remainder kept in
-// two doubles) and evaluates the classical minimax polynomials of fdlibm's kernels on
-// [-pi/4, pi/4], inline and without a branch on the quadrant. Within one unit in the last place of libm (tests/geom/test_sin_cos.cpp);
-// angles beyond 1e5 rad, which no grain turns through, go to libm.
+// sincos, a call with the general argument reduction, was 9% of a 4500-heptagon step. This one
+// is inline: it reduces by pi/2 in three 33-bit parts (exact products for |k| < 2^20, the
+// remainder kept in two doubles), evaluates the classical minimax polynomials of fdlibm's
+// kernels on [-pi/4, pi/4] and picks the quadrant by selects. Within one unit in the last place
+// of libm (tests/geom/test_sin_cos.cpp); angles beyond 1e5 rad, which no grain turns through,
+// go to libm.
 #include <cmath>
 
 namespace polydem {
