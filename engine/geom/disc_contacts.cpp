@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sin_cos.hpp"
-#include <limits>
 
 namespace polydem {
 
