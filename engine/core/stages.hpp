@@ -114,7 +114,9 @@ class Integrator : public Stage {
   // bodies (corners and boxes) for the broadphase.
   virtual void predict_range(World& world, std::size_t begin, std::size_t end) = 0;
   // Bodies [begin, end) only, once their force and torque sums are in the store; the engine
-  // runs it in the pass that makes the sums.
+  // runs it in the pass that makes the sums. Between two steps nothing else may run: the engine
+  // then predicts the block's bodies for the next step in the same pass, right after correcting
+  // them, so a body's correction and its next prediction must depend on that body alone.
   virtual void correct_range(World& world, std::size_t begin, std::size_t end) = 0;
   // All bodies, in parallel (tests and tools).
   void predict(World& world, TaskSystem& tasks);
@@ -152,6 +154,12 @@ class Boundary : public Stage {
 class Observer : public Stage {
  public:
   virtual void observe(const World& world) = 0;
+  // Whether observe() after step `step` will read the state. Where no observer will (nor a
+  // checkpoint, nor the engine's own checks), the engine runs that step's last pass together
+  // with the next step's first, and observe() then sees the bodies already predicted for the
+  // next step. Only `true` is always safe, hence the default; an observer that acts every N
+  // steps says so, and saves the threads one wake-up a step between its frames.
+  virtual bool observes_at(long long /*step*/) const { return true; }
   virtual void finish(const World& world) = 0;
 };
 

@@ -226,17 +226,19 @@ bool Simulation::advance(long long steps, long long total_steps, RunMonitor* mon
     ~Shared() { tasks.set_alone(false); }
   } shared_after{tasks_};
   while (position_.steps_done < steps && !position_.settled) {
+    const bool fuse = fuse_steps && position_.steps_done + 1 < steps && quiet_after(world_.step + 1, monitor);
     if (adaptive) {
       tasks_.set_alone(sharing_.alone());
       const auto start = std::chrono::steady_clock::now();
-      step();
+      step(fuse);
       sharing_.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     } else {
-      step();
+      step(fuse);
     }
     ++steps_run_;
     ++position_.steps_done;
     if (monitor) monitor->step_done(world_, steps_run_, total_steps);
+    if (head_done_) continue;  // nothing below falls due after this step: quiet_after said so
     if (settle && world_.step % 100 == 0) {
       bool pouring = false;
       for (const auto& s : sources_) pouring = pouring || !s->done();
@@ -260,12 +262,22 @@ bool Simulation::advance(long long steps, long long total_steps, RunMonitor* mon
       break;
     }
   }
+  if (head_done_) throw std::logic_error("advance: a run ended half-way into a step");
   const bool settled = position_.settled;
   if (settle && !settled && !interrupted_)
     warn("not settled after " + std::to_string(steps) + " steps (t = " + fmt(world_.time) +
          " s): raise the step count, or the damping, or loosen 'tolerance'");
   check_state();
   return settled;
+}
+
+bool Simulation::quiet_after(long long step, RunMonitor* monitor) const {
+  if (step % 100 == 0) return false;  // the state check, and the settle test of `until settled`
+  if (checkpoint && checkpoint_every > 0 && step % checkpoint_every == 0) return false;
+  if (monitor && monitor->stop_requested()) return false;  // stop after the coming step, whole
+  for (const auto& o : observers_)
+    if (o->observes_at(step)) return false;
+  return true;
 }
 
 double Simulation::heap_agitation() const {
@@ -316,27 +328,39 @@ void Simulation::compute_forces() {
              &side);
 }
 
-void Simulation::step() {
+void Simulation::predict_range(std::size_t begin, std::size_t end) {
+  integrator_->predict_range(world_, begin, end);
+}
+
+void Simulation::pose_range(std::size_t begin, std::size_t end) {
+  world_.corners.update_range(world_, begin, end);
+  broadphase_->boxes_posed(world_, begin, end);
+}
+
+void Simulation::step(bool fuse_next) {
   timers_.start();
   // Predictor and poses (corners, boxes) in one pass: each body is moved and posed by the
-  // same worker while it is in cache.
-  const std::uint64_t posed_layout = world_.corners.prepare(world_);
-  const auto predict = [&](std::size_t begin, std::size_t end) { integrator_->predict_range(world_, begin, end); };
-  const auto pose = [&](std::size_t begin, std::size_t end) {
-    world_.corners.update_range(world_, begin, end);
-    broadphase_->boxes_posed(world_, begin, end);
-  };
-  fused_pass(tasks_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
-             {kernel(StagePart::Predict, predict), kernel(StagePart::Broadphase, pose)});
+  // same worker while it is in cache. Usually the last step's final pass did this already.
+  if (!head_done_) {
+    posed_layout_ = world_.corners.prepare(world_);
+    const auto predict = [&](std::size_t begin, std::size_t end) { predict_range(begin, end); };
+    const auto pose = [&](std::size_t begin, std::size_t end) { pose_range(begin, end); };
+    fused_pass(tasks_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
+               {kernel(StagePart::Predict, predict), kernel(StagePart::Broadphase, pose)});
+  }
+  head_done_ = false;
   for (auto& b : boundaries_) b->update(world_);
   for (auto& s : sources_) s->insert(world_);
   check_timestep();
   // Bodies came or went (a source poured, a drain removed): pose the new layout again. Rare:
   // a pour adds one particle every hundred steps or so.
-  if (world_.bodies.layout_version() != posed_layout) world_.corners.update(world_, tasks_);
+  if (world_.bodies.layout_version() != posed_layout_) world_.corners.update(world_, tasks_);
   timers_.lap(StagePart::Sources);
   compute_forces();
-  sum_forces(true);
+  if (fuse_next) posed_layout_ = world_.corners.prepare(world_);
+  sum_forces(true, fuse_next);
+  head_done_ = fuse_next;
+  fused_steps_ += fuse_next;
   world_.time += world_.dt;
   ++world_.step;
   if (world_.step % 100 == 0) check_state();
@@ -344,7 +368,7 @@ void Simulation::step() {
   timers_.lap(StagePart::Observe);
 }
 
-void Simulation::sum_forces(bool and_correct) {
+void Simulation::sum_forces(bool and_correct, bool and_next_head) {
   ParticleStore& b = world_.bodies;
   ContactTable& table = world_.contacts;
   table.index_bodies(b.size());  // built beside the contact pass already: a check here
@@ -378,8 +402,19 @@ void Simulation::sum_forces(bool and_correct) {
   const auto correct = [&](std::size_t begin, std::size_t end) {
     if (and_correct) integrator_->correct_range(world_, begin, end);
   };
+  if (!and_next_head) {
+    fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
+               {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)});
+    return;
+  }
+  // Each body of the block is summed, corrected and, the step being over for it, predicted and
+  // posed for the next one. Nothing of another body is read on the way: the sums read the
+  // contact loads, which the contact pass finished, and the kernels after them the body itself.
+  const auto predict = [&](std::size_t begin, std::size_t end) { predict_range(begin, end); };
+  const auto pose = [&](std::size_t begin, std::size_t end) { pose_range(begin, end); };
   fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
-             {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)});
+             {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct), kernel(StagePart::Predict, predict),
+              kernel(StagePart::Broadphase, pose)});
 }
 
 void Simulation::check_state() const {

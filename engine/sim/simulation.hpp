@@ -29,6 +29,8 @@ struct SimulationError : std::runtime_error {
 class RunMonitor {
  public:
   virtual ~RunMonitor() = default;
+  // The step counter and the time are the finished step's; the bodies may already be predicted
+  // for the next step (Simulation::fuse_steps), so a monitor reads counts, not the state.
   virtual void step_done(const World& world, long long done, long long total) = 0;
   // Asked after every step: true ends the run there (after a finished step) and skips the
   // rest of the case, as on Ctrl-C.
@@ -114,6 +116,16 @@ class Simulation {
   bool adaptive_sharing = false;
   const SharingPolicy& sharing() const { return sharing_; }
 
+  // Run a step's sums and corrector in one pass with the next step's predictor and poses
+  // whenever nothing looks at the bodies between the two steps: no observer acts (
+  // Observer::observes_at), no checkpoint, state check or settle test falls due, the run goes
+  // on and no stop was asked for. The threads are then woken twice a step instead of three
+  // times, and the bodies are read once for both. Never changes a result (the kernels are the
+  // same, per body, in the same order); off only to test that.
+  bool fuse_steps = true;
+  // How many steps ended in a pass fused with the next step's first.
+  long long fused_steps() const { return fused_steps_; }
+
  private:
   // `act`: let a source insert and a boundary create its walls now (not when resuming).
   void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act = true);
@@ -124,9 +136,17 @@ class Simulation {
   void load_stage_states(StateReader& in);
   void ensure_core_stages();
   void compute_forces();  // poses and boxes, broadphase, detection and force law
-  void step();
-  // The force and torque sums of every body, and with `and_correct` the corrector, in one pass.
-  void sum_forces(bool and_correct);
+  // One step; with `fuse_next`, its last pass also predicts and poses for the next one.
+  void step(bool fuse_next);
+  // Whether nothing looks at the bodies after step `step` (see fuse_steps).
+  bool quiet_after(long long step, RunMonitor* monitor) const;
+  // The force and torque sums of every body, with `and_correct` the corrector, and with
+  // `and_next_head` the next step's predictor and poses, in one pass.
+  void sum_forces(bool and_correct, bool and_next_head = false);
+  // A step's first kernels, on bodies [begin, end): the predictor, then the poses (corners and
+  // boxes) the broadphase is told of.
+  void predict_range(std::size_t begin, std::size_t end);
+  void pose_range(std::size_t begin, std::size_t end);
   void check_state() const;
   void check_overlaps() const;
   void check_domain() const;
@@ -139,6 +159,7 @@ class Simulation {
   std::vector<PassClock> clocks_;  // scratch of the fused passes' timers
   SharingPolicy sharing_;
   long long steps_run_ = 0;
+  long long fused_steps_ = 0;
 
   std::unique_ptr<Broadphase> broadphase_;
   std::unique_ptr<Narrowphase> narrowphase_;
@@ -159,6 +180,8 @@ class Simulation {
   std::size_t checked_bodies_ = 0;  // body count when the time step was last checked
   bool warned_timestep_ = false;
   bool observed_start_ = false;
+  bool head_done_ = false;           // the last step's pass predicted and posed this one
+  std::uint64_t posed_layout_ = 0;   // the store's layout version the poses were made for
   std::optional<double> settled_time_;
   bool settle_requested_ = false;
   bool interrupted_ = false;

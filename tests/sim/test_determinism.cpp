@@ -2,8 +2,11 @@
 // 1, 2 and 4 threads ends in bit-identical states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
+#include "support/shell.hpp"
 
 namespace polydem {
 namespace {
@@ -42,6 +45,52 @@ TEST(Determinism, StepsRunAloneOrSharedGiveTheSameState) {
   EXPECT_GE(adaptive->sim->sharing().median(true), 0) << "some steps ran alone";
   EXPECT_GE(adaptive->sim->sharing().median(false), 0) << "some steps ran shared";
   EXPECT_EQ(state_hash(adaptive->world().bodies), state_hash(serial->world().bodies));
+}
+
+// A step's last pass fused with the next step's first (Simulation::fuse_steps) runs the same
+// kernels on the same bodies: the same bits as steps run pass by pass, and the same files from
+// the observers, whose frames fall between unfused steps. Polygons poured into a box exercise
+// the Gear corrector, the sweep told of poses, the source inserting between steps (which
+// re-poses the new layout) and a thermo output every 37 steps.
+const char* const kPolygonPour = R"(
+timestep 2e-5
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.1 ylo 0 yhi 0.2
+source fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 40 radii 0.004,0.006 fractions 0.5,0.5 shape regular corners 7 seed 5
+source point_source x 0.05 y 0.15 spread 0.004 rate 800 count 24 radii 0.004,0.006 shape regular corners 7 seed 6
+broadphase sweep_and_prune skin 5e-4
+narrowphase closest_feature
+force overlap_area modulus 1e7 damping 0.3 friction 0.5
+integrator gear order 3
+output thermo every 37
+run 3000
+)";
+
+TEST(Determinism, StepsFusedOrPassByPassGiveTheSameState) {
+  for (const char* text : {kCase, kPolygonPour}) {
+    const std::string plain_dir = test::temp_dir("unfused");
+    auto plain = test::prepare_case(text, 1, plain_dir);
+    plain->sim->fuse_steps = false;
+    plain->sim->execute(plain->script, nullptr);
+    ASSERT_EQ(plain->sim->fused_steps(), 0);
+    for (unsigned threads : {1u, 2u}) {
+      const std::string fused_dir = test::temp_dir("fused");
+      auto fused = test::prepare_case(text, threads, fused_dir);
+      fused->sim->execute(fused->script, nullptr);
+      const long long steps = fused->sim->steps_run();
+      // Every step but the run's last, each hundredth (the state check) and the thermo's.
+      EXPECT_GT(fused->sim->fused_steps(), steps * 9 / 10) << threads << " threads";
+      EXPECT_LT(fused->sim->fused_steps(), steps);
+      EXPECT_GT(fused->world().bodies.mobile_count(), 41u);  // the point source poured too
+      EXPECT_EQ(state_hash(fused->world().bodies), state_hash(plain->world().bodies)) << threads << " threads";
+      EXPECT_EQ(fused->world().contacts.size(), plain->world().contacts.size());
+      if (text == kPolygonPour) {
+        const std::string a = test::slurp(plain_dir + "/thermo.csv"), b = test::slurp(fused_dir + "/thermo.csv");
+        EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 3000 / 37);
+        EXPECT_EQ(a, b) << threads << " threads";
+      }
+    }
+  }
 }
 
 TEST(Determinism, DifferentSeedsGiveDifferentStates) {

@@ -20,8 +20,9 @@ using namespace polydem;
 class CenterOfMass final : public Output {
  public:
   explicit CenterOfMass(long long every) : every_(every), csv_("center_of_mass.csv", "step,time,mass,x,y") {}
+  bool observes_at(long long step) const override { return step % every_ == 0; }
   void observe(const World& w) override {
-    if (w.step % every_ != 0) return;
+    if (!observes_at(w.step)) return;
     double mass = 0;
     Vec2 moment(0, 0);
     for (std::size_t i = 0; i < w.bodies.size(); ++i) {

@@ -10,7 +10,7 @@
 namespace polydem {
 
 void ParticlesCsv::observe(const World& w) {
-  if (every_ > 0 && w.step % every_ == 0) {
+  if (observes_at(w.step)) {
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, "_%09lld", static_cast<long long>(w.step));
     write(w, suffix);

@@ -28,7 +28,7 @@ ThermoOutput::ThermoOutput(long long every, const std::string& file)
 void ThermoOutput::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
 
 void ThermoOutput::observe(const World& w) {
-  if (w.step % every_ != 0) return;
+  if (!observes_at(w.step)) return;
   std::size_t touching = 0;
   for (const Contact& c : w.contacts.records()) touching += c.touching;
   const EnergyBudget e = energy_budget(w);

@@ -18,6 +18,7 @@ class ThermoOutput final : public Output {
  public:
   ThermoOutput(long long every, const std::string& file);
   void observe(const World& world) override;
+  bool observes_at(long long step) const override { return step % every_ == 0; }
   void finish(const World&) override {}
   void save_state(StateWriter& out) const override { csv_.save_state(out); }
   void load_state(StateReader& in, const World& world) override;

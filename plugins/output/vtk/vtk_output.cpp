@@ -178,7 +178,7 @@ void VtkOutput::load_state(StateReader& in, const World& w) {
 }
 
 void VtkOutput::observe(const World& w) {
-  if (w.step % every_ == 0) write_frame(w);
+  if (observes_at(w.step)) write_frame(w);
 }
 
 void VtkOutput::finish(const World& w) { write_frame(w); }

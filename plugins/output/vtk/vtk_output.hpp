@@ -19,6 +19,7 @@ class VtkOutput final : public Output {
  public:
   explicit VtkOutput(long long every) : every_(every) {}
   void observe(const World& world) override;
+  bool observes_at(long long step) const override { return step % every_ == 0; }
   void finish(const World& world) override;
   // The frames listed so far; a resumed run rewrites the .pvd files to list just those.
   void save_state(StateWriter& out) const override;

@@ -41,7 +41,7 @@ void BasePressure::lay_out_bins(const World& w, std::size_t floor) {
 }
 
 void BasePressure::observe(const World& w) {
-  if (w.step % p_.every != 0) return;
+  if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
   std::size_t floor = b.size();
   for (std::size_t i = 0; i < b.size(); ++i)

@@ -26,6 +26,7 @@ class BasePressure final : public Probe {
  public:
   explicit BasePressure(const BasePressureParameters& p) : p_(p) {}
   void observe(const World& world) override;
+  bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;
   // Bin centres and the window's mean pressure (Pa) and contact count, for tests and writers.
   std::vector<double> centres() const;

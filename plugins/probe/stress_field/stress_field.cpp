@@ -9,7 +9,7 @@
 namespace polydem {
 
 void StressField::observe(const World& w) {
-  if (w.step % p_.every != 0) return;
+  if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
   std::vector<Eigen::Matrix2d> moment(b.size(), Eigen::Matrix2d::Zero());
   for (const Contact& c : w.contacts.records()) {

@@ -34,6 +34,7 @@ class StressField final : public Probe {
  public:
   explicit StressField(const StressFieldParameters& p) : p_(p) {}
   void observe(const World& world) override;
+  bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;
   // The grid over the last sample's particles, averaged over the window.
   std::vector<StressCell> cells(std::size_t& columns) const;

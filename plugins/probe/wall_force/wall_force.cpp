@@ -10,7 +10,7 @@ namespace polydem {
 void WallForceProbe::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
 
 void WallForceProbe::observe(const World& w) {
-  if (w.step % every_ != 0) return;
+  if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
   for (std::size_t i = 0; i < b.size(); ++i) {
     if (!b.fixed(i)) continue;

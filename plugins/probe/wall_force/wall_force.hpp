@@ -11,6 +11,7 @@ class WallForceProbe final : public Probe {
   WallForceProbe(long long every, const std::string& file)
       : every_(every), csv_(file, "step,time,wall,fx,fy,torque") {}
   void observe(const World& world) override;
+  bool observes_at(long long step) const override { return step % every_ == 0; }
   void finish(const World&) override {}
   void save_state(StateWriter& out) const override { csv_.save_state(out); }
   void load_state(StateReader& in, const World& world) override;
