@@ -23,9 +23,11 @@ class StateWriter;
 
 // Items per block of the ranged passes. Contacts: ~128 polygon pairs (a few microseconds each)
 // or disc pairs, enough to amortise handing out a block, few enough that two threads finish
-// within a block of each other. Bodies: the per-body work is a few dozen flops.
+// within a block of each other. Bodies: the per-body work is a few dozen flops, so 128 bodies
+// take ~4 microseconds. With 512 the body passes of 4500 heptagons kept the busier of two
+// threads 1.10-1.16 times the mean, with 128 1.04-1.05.
 inline constexpr std::size_t kContactGrain = 128;
-inline constexpr std::size_t kBodyGrain = 512;
+inline constexpr std::size_t kBodyGrain = 128;
 class StateReader;
 
 enum class StageKind { Broadphase, Narrowphase, Force, Integrator, Source, Boundary, Probe, Output };

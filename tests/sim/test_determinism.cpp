@@ -11,8 +11,8 @@
 namespace polydem {
 namespace {
 
-// Enough discs that every parallel loop is cut into several blocks (bodies: 256 per block,
-// pairs: 64 rows, contacts: 256), colliding and settling with friction in a box.
+// Enough discs that every parallel loop is cut into several blocks (bodies and contacts: 128 per
+// block, pairs: 64 rows), colliding and settling with friction in a box.
 const char* const kCase = R"(
 timestep 5e-5
 gravity 0 -9.81
