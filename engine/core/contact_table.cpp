@@ -1,6 +1,7 @@
 #include "contact_table.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace polydem {
 
@@ -23,16 +24,10 @@ void ContactTable::structure_changed() {
   ++key_version_;
 }
 
-void ContactTable::copy_loads(std::size_t begin, std::size_t end) {
-  for (std::size_t k = begin; k < end; ++k) {
-    const Contact& c = records_[k];
-    // Zero when apart, whatever the law left in the record: the sum adds every load.
-    loads_[k] = c.touching ? ContactLoad{c.force, c.torque_i, c.torque_j} : ContactLoad{};
-  }
-}
-
-void ContactTable::replace(std::vector<Contact> records) {
+void ContactTable::replace(std::vector<Contact> records, std::vector<ContactLoad> loads) {
+  if (loads.size() != records.size()) throw std::invalid_argument("ContactTable::replace: one load per record");
   records_ = std::move(records);
+  loads_ = std::move(loads);
   structure_changed();
 }
 
@@ -78,12 +73,14 @@ void ContactTable::update(const PairList& pairs) {
 
 void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
   std::size_t out = 0;
-  for (const Contact& c : records_) {
-    const std::uint32_t i = old_to_new[c.i], j = old_to_new[c.j];
+  const bool with_loads = loads_.size() == records_.size();
+  for (std::size_t k = 0; k < records_.size(); ++k) {
+    const std::uint32_t i = old_to_new[records_[k].i], j = old_to_new[records_[k].j];
     if (i == ~0u || j == ~0u) continue;
-    records_[out] = c;
+    records_[out] = records_[k];
     records_[out].i = i;
     records_[out].j = j;
+    if (with_loads) loads_[out] = loads_[k];
     ++out;
   }
   records_.resize(out);

@@ -19,37 +19,36 @@ struct Pair {
 
 using PairList = std::vector<Pair>;
 
-// The first cache line holds the pair, whether it touches, the force and the torques: what the
-// contact pass copies into the loads (ContactLoad, below) and what outputs read. The 64-byte
-// alignment, which pads the record from 124 to 128 bytes, dates from when the per-body sum read
-// the records themselves (it gained 2-4% on 1000-4500 discs then); the sum now reads the loads.
-struct alignas(64) Contact {
+// A candidate pair's geometry and history. What the force law makes of it, the load, is kept
+// apart (ContactLoad, below): the record is the contact pass's biggest stream, read and written
+// every step, and at 80 bytes instead of the 128 it took with the load inside, a large packing
+// moves 40% less of it through memory. The small fields share the first 16 bytes, ahead of the
+// vectors (which Eigen aligns to 16).
+struct Contact {
   std::uint32_t i = 0, j = 0;
-  // Written by the narrowphase.
+  // Written by the narrowphase: the closest corners (the distance's warm start; a corner index
+  // fits a byte, kMaxPolygonCorners), and whether the pair touches.
+  std::int8_t feature_i = -1, feature_j = -1;
   bool touching = false;
-  // Written by the force law: the force body i exerts on body j (j exerts the opposite on i),
-  // and the torque each body receives.
-  Vec2 force{0, 0};
-  double torque_i = 0, torque_j = 0;
+  // Written by overlap_area for polygon pairs: where the boundaries crossed (a = body i), the
+  // warm start of the next step's overlap. Only speed depends on it, never the result.
+  CrossingEdges crossing;
   // Written by the narrowphase.
-  double distance = 0;  // surface gap; negative when the bodies overlap (separated polygon
-                        // pairs: closest_feature may hold a lower bound, see contact_detection.hpp)
-  std::int32_t feature_i = -1, feature_j = -1;  // closest features, the warm start
   Vec2 normal{0, 0};    // unit, pointing from body i to body j
   Vec2 point{0, 0};     // where the contact force acts
   // History, kept while the pair stays a candidate.
   Vec2 tangential_spring{0, 0};
+  // Written by the narrowphase.
+  double distance = 0;  // surface gap; negative when the bodies overlap (separated polygon
+                        // pairs: closest_feature may hold a lower bound, see contact_detection.hpp)
+  // History.
   double old_area = 0;
-  // Written by overlap_area for polygon pairs: where the boundaries crossed (a = body i), the
-  // warm start of the next step's overlap. Only speed depends on it, never the result.
-  CrossingEdges crossing;
 };
-static_assert(sizeof(Contact) == 128 && offsetof(Contact, torque_j) + sizeof(double) <= 64,
-              "the fields copied into the loads must share the record's first cache line");
+static_assert(sizeof(Contact) == 80, "the contact record is a stream: keep it packed");
 
-// What the per-body sum needs of a contact, copied out of the record by the contact pass: the
-// force on j (zero unless touching) and both torques. The sum visits a body's contacts in no
-// memory order; from this array it reads 32 bytes a contact instead of the record's 64-byte line.
+// Written by the force law for every record, in the records' order: the force body i exerts on
+// body j (j exerts the opposite on i) and the torque each body receives, all zero unless the pair
+// touches. The per-body sum adds them; outputs and probes read them beside the records.
 struct ContactLoad {
   Vec2 force{0, 0};
   double torque_i = 0, torque_j = 0;
@@ -67,8 +66,9 @@ class ContactTable {
   bool stage(const PairList& sorted_pairs);
   void carry_over(std::size_t begin, std::size_t end);
 
-  // Replaces every record (a checkpoint being restored); they must be in canonical order.
-  void replace(std::vector<Contact> records);
+  // Replaces every record and its load (a checkpoint being restored); they must be in canonical
+  // order, one load per record.
+  void replace(std::vector<Contact> records, std::vector<ContactLoad> loads);
 
   // After bodies were removed: drops their records and renumbers the rest with the store's
   // old -> new map (monotone, so the order stays canonical).
@@ -83,8 +83,8 @@ class ContactTable {
   std::size_t size() const { return records_.size(); }
 
   // One load per record, in the records' order; sized with them (after update, stage, replace or
-  // remap), filled by copy_loads. Only the per-body sum reads them; everything else reads records.
-  void copy_loads(std::size_t begin, std::size_t end);
+  // remap), written by the force law. A new pair's load is zero until then.
+  std::vector<ContactLoad>& loads() { return loads_; }
   const std::vector<ContactLoad>& loads() const { return loads_; }
 
   // Each body's contacts in canonical order, as (contact index, +1 if the body is j / -1 if i).

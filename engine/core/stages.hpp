@@ -89,7 +89,8 @@ class Narrowphase : public Stage {
 class ForceLaw : public Stage {
  public:
   // Records [begin, end) only, each independently of every other, after the narrowphase has
-  // seen them.
+  // seen them: writes each one's load (world.contacts.loads(), the same index), zero where the
+  // pair does not touch.
   virtual void compute_range(World& world, std::size_t begin, std::size_t end) = 0;
   // All records, in parallel (tests and tools).
   void compute(World& world, TaskSystem& tasks);

@@ -1,5 +1,7 @@
 #include "world_state.hpp"
 
+#include <stdexcept>
+
 namespace polydem {
 
 void save_shape(const Shape& s, StateWriter& out) {
@@ -96,46 +98,63 @@ void load_bodies(StateReader& outer, ParticleStore& b) {
 }
 
 void save_contacts(const ContactTable& contacts, StateWriter& out) {
+  if (contacts.loads().size() != contacts.size()) throw std::logic_error("save_contacts: one load per record expected");
   const std::size_t h = out.begin_block("contacts");
   out.put<std::uint64_t>(contacts.size());
-  for (const Contact& c : contacts.records()) {
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Contact& c = contacts.records()[k];
+    const ContactLoad& load = contacts.loads()[k];
     out.put(c.i);
     out.put(c.j);
     out.put(c.touching);
     out.put(c.distance);
     out.put(c.normal);
     out.put(c.point);
-    out.put(c.feature_i);
-    out.put(c.feature_j);
+    out.put<std::int32_t>(c.feature_i);  // four bytes in the file, as before the record held one
+    out.put<std::int32_t>(c.feature_j);
     out.put(c.tangential_spring);
     out.put(c.old_area);
-    out.put(c.force);
-    out.put(c.torque_i);
-    out.put(c.torque_j);
+    out.put(load.force);
+    out.put(load.torque_i);
+    out.put(load.torque_j);
   }
   out.end_block(h);
 }
 
+namespace {
+
+// A closest-feature index: -1 (none yet) or a corner.
+std::int8_t feature(StateReader& in) {
+  const auto k = in.get<std::int32_t>();
+  if (k < -1 || k >= kMaxPolygonCorners) throw StateError(in.what() + ": a contact's closest corner is out of range");
+  return static_cast<std::int8_t>(k);
+}
+
+}  // namespace
+
 void load_contacts(StateReader& outer, ContactTable& contacts) {
   StateReader in = outer.block("contacts");
   std::vector<Contact> records(in.get<std::uint64_t>());
-  for (Contact& c : records) {
+  std::vector<ContactLoad> loads(records.size());
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    Contact& c = records[k];
+    ContactLoad& load = loads[k];
     in.get(c.i);
     in.get(c.j);
     in.get(c.touching);
     in.get(c.distance);
     in.get(c.normal);
     in.get(c.point);
-    in.get(c.feature_i);
-    in.get(c.feature_j);
+    c.feature_i = feature(in);
+    c.feature_j = feature(in);
     in.get(c.tangential_spring);
     in.get(c.old_area);
-    in.get(c.force);
-    in.get(c.torque_i);
-    in.get(c.torque_j);
+    in.get(load.force);
+    in.get(load.torque_i);
+    in.get(load.torque_j);
   }
   in.expect_end();
-  contacts.replace(std::move(records));
+  contacts.replace(std::move(records), std::move(loads));
 }
 
 void save_world(const World& w, StateWriter& out) {

@@ -315,10 +315,7 @@ void Simulation::compute_forces() {
     if (changed) world_.contacts.carry_over(begin, end);
   };
   const auto detect = [&](std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); };
-  const auto load = [&](std::size_t begin, std::size_t end) {
-    force_->compute_range(world_, begin, end);
-    world_.contacts.copy_loads(begin, end);  // while the block's records are in cache
-  };
+  const auto load = [&](std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); };
   // The per-body index of the new pair set, for the sums of the next pass, beside the blocks.
   const auto index = [&](std::size_t, std::size_t) { world_.contacts.index_bodies(world_.bodies.size()); };
   const PassKernel side = kernel(StagePart::Sum, index);

@@ -24,7 +24,6 @@ void stamp(Contact& c, double v) {
   c.old_area = 10 * v;
   c.feature_i = static_cast<std::int32_t>(v);
   c.touching = true;
-  c.force = Vec2(v, 2 * v);
 }
 
 void expect_fresh(const Contact& c) {

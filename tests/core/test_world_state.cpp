@@ -37,7 +37,8 @@ World sample_world() {
   doomed[3] = 1;  // a removal: indices shift, ids stay, versions move
   w.remove_bodies(doomed);
   w.contacts.update({{0, 1}, {1, 2}, {2, 4}});
-  for (Contact& c : w.contacts.records()) {
+  for (std::size_t k = 0; k < w.contacts.size(); ++k) {
+    Contact& c = w.contacts.records()[k];
     c.touching = c.i != 2;
     c.distance = -1e-4 * c.j;
     c.normal = Vec2(0.6, 0.8);
@@ -46,9 +47,7 @@ World sample_world() {
     c.feature_j = static_cast<std::int32_t>(c.j);
     c.tangential_spring = Vec2(1e-6, -2e-6);
     c.old_area = 1.0 / 7;
-    c.force = Vec2(2, 3);
-    c.torque_i = -1;
-    c.torque_j = 1.0 / 9;
+    w.contacts.loads()[k] = {Vec2(2.0, 3.0 + static_cast<double>(k)), -1, 1.0 / 9};
   }
   return w;
 }
@@ -120,6 +119,7 @@ TEST(WorldState, ShapesKeepTheirIndicesAndContactsEveryField) {
   ASSERT_EQ(r.contacts.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
     const Contact &a = w.contacts.records()[k], &b = r.contacts.records()[k];
+    const ContactLoad &la = w.contacts.loads()[k], &lb = r.contacts.loads()[k];
     EXPECT_EQ(std::memcmp(&a.i, &b.i, sizeof a.i), 0);
     EXPECT_EQ(b.j, a.j);
     EXPECT_EQ(b.touching, a.touching);
@@ -130,15 +130,16 @@ TEST(WorldState, ShapesKeepTheirIndicesAndContactsEveryField) {
     EXPECT_EQ(b.feature_j, a.feature_j);
     EXPECT_EQ(b.tangential_spring, a.tangential_spring);
     EXPECT_EQ(b.old_area, a.old_area);
-    EXPECT_EQ(b.force, a.force);
-    EXPECT_EQ(b.torque_i, a.torque_i);
-    EXPECT_EQ(b.torque_j, a.torque_j);
+    EXPECT_EQ(lb.force, la.force);
+    EXPECT_EQ(lb.torque_i, la.torque_i);
+    EXPECT_EQ(lb.torque_j, la.torque_j);
   }
 }
 
 TEST(WorldState, AContactOutsideTheStoreIsRefused) {
   World w = sample_world();
   w.contacts.records().push_back(Contact{});
+  w.contacts.loads().push_back(ContactLoad{});
   w.contacts.records().back().i = 1;
   w.contacts.records().back().j = 99;
   StateWriter out;

@@ -34,13 +34,13 @@ double damping_ratio_for_restitution(double e) {
 void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end) {
   const ParticleStore& b = world.bodies;
   std::vector<Contact>& records = world.contacts.records();
+  std::vector<ContactLoad>& loads = world.contacts.loads();
   const double dt = world.dt;
   const bool update_history = !world.setup_pass;
   for (std::size_t k = begin; k < end; ++k) {
     Contact& c = records[k];
     if (!c.touching) {
-      c.force = Vec2(0, 0);
-      c.torque_i = c.torque_j = 0;
+      loads[k] = ContactLoad{};
       if (update_history) c.tangential_spring = Vec2(0, 0);  // the contact broke
       continue;
     }
@@ -64,9 +64,7 @@ void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end)
     const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, p_.kt, ct, p_.friction * fn,
                                             update_history);
     const Vec2 f = fn * n + ft;  // on j
-    c.force = f;
-    c.torque_j = cross(rj, f);
-    c.torque_i = -cross(ri, f);
+    loads[k] = ContactLoad{f, -cross(ri, f), cross(rj, f)};
   }
 }
 

@@ -91,6 +91,7 @@ template <OverlapPolygonFn Clip>
 void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std::size_t end) {
   const ParticleStore& b = world.bodies;
   std::vector<Contact>& records = world.contacts.records();
+  std::vector<ContactLoad>& loads = world.contacts.loads();
   const double dt = world.dt, inv_dt = 1 / dt;
   const bool update = !world.setup_pass;
   const double kt = 2.0 / 7.0 * p_.modulus;
@@ -101,8 +102,7 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
         c.touching ? overlap_area_detail::contact_overlap<Clip>(world, c, c.crossing) : OverlapGeometry{};
     if (!(g.area > 0)) {
       c.touching = false;  // touching boundaries, or a pair passed on unmeasured that came apart
-      c.force = Vec2(0, 0);
-      c.torque_i = c.torque_j = 0;
+      loads[k] = ContactLoad{};
       if (update) {  // the contact broke: its history goes
         c.tangential_spring = Vec2(0, 0);
         c.old_area = 0;
@@ -125,11 +125,9 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
     const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, kt, ct, p_.friction * fn, update);
     if (update) c.old_area = g.area;
     const Vec2 f = fn * n + ft;  // on j
-    c.force = f;
     c.point = g.centroid;
     c.normal = n;
-    c.torque_j = cross(rj, f);
-    c.torque_i = -cross(ri, f);
+    loads[k] = ContactLoad{f, -cross(ri, f), cross(rj, f)};
   }
 }
 

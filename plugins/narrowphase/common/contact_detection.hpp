@@ -53,8 +53,9 @@ void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPa
       const PolygonDistance d = polygon_pair(pi, pj, c);
       c.touching = d.overlap;
       c.distance = d.distance;  // 0 when overlapping: the force law measures the overlap area
-      c.feature_i = d.feature_a;
-      c.feature_j = d.feature_b;
+      static_assert(kMaxPolygonCorners <= 127, "Contact::feature_i holds a corner index in a byte");
+      c.feature_i = static_cast<std::int8_t>(d.feature_a);
+      c.feature_j = static_cast<std::int8_t>(d.feature_b);
       if (!d.overlap) {
         c.point = 0.5 * (d.point_a + d.point_b);
         if (d.distance > 0) c.normal = (d.point_b - d.point_a) / d.distance;

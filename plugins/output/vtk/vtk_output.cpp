@@ -108,8 +108,10 @@ void write_contacts_vtp(const World& w, const std::string& path) {
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
   auto fn = named_array("fn", 1), ft = named_array("ft", 1), force = named_array("force", 3);
-  for (const Contact& c : w.contacts.records()) {
+  for (std::size_t k = 0; k < w.contacts.size(); ++k) {
+    const Contact& c = w.contacts.records()[k];
     if (!c.touching) continue;
+    const Vec2& f = w.contacts.loads()[k].force;
     // Centre to centre between particles; a wall's centre means nothing, so its end is the
     // contact point.
     const Vec2 from = b.fixed(c.i) ? c.point : b.position[c.i];
@@ -117,9 +119,9 @@ void write_contacts_vtp(const World& w, const std::string& path) {
     lines->InsertNextCell(2);
     lines->InsertCellPoint(points->InsertNextPoint(from.x(), from.y(), 0));
     lines->InsertCellPoint(points->InsertNextPoint(to.x(), to.y(), 0));
-    fn->InsertNextValue(c.force.dot(c.normal));
-    ft->InsertNextValue(c.force.dot(perp(c.normal)));
-    force->InsertNextTuple3(c.force.x(), c.force.y(), 0);
+    fn->InsertNextValue(f.dot(c.normal));
+    ft->InsertNextValue(f.dot(perp(c.normal)));
+    force->InsertNextTuple3(f.x(), f.y(), 0);
   }
   vtkNew<vtkPolyData> data;
   data->SetPoints(points);

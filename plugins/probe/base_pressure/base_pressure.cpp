@@ -52,10 +52,12 @@ void BasePressure::observe(const World& w) {
   if (bins_ == 0) lay_out_bins(w, floor);
   if (bins_ == 0) return;
   Sample s{std::vector<double>(bins_, 0.0), std::vector<double>(bins_, 0.0)};
-  for (const Contact& c : w.contacts.records()) {
+  for (std::size_t r = 0; r < w.contacts.size(); ++r) {
+    const Contact& c = w.contacts.records()[r];
     if (!c.touching || (c.i != floor && c.j != floor)) continue;
     // The force the floor receives; pressing down on it is positive pressure.
-    const Vec2 on_floor = c.j == floor ? c.force : Vec2(-c.force);
+    const Vec2& force = w.contacts.loads()[r].force;
+    const Vec2 on_floor = c.j == floor ? force : Vec2(-force);
     const double k = std::floor((c.point.x() - lo_) / bin_);
     if (k < 0 || k >= static_cast<double>(bins_)) continue;
     s.force[static_cast<std::size_t>(k)] += -on_floor.y();

@@ -12,11 +12,13 @@ void StressField::observe(const World& w) {
   if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
   std::vector<Eigen::Matrix2d> moment(b.size(), Eigen::Matrix2d::Zero());
-  for (const Contact& c : w.contacts.records()) {
+  for (std::size_t k = 0; k < w.contacts.size(); ++k) {
+    const Contact& c = w.contacts.records()[k];
     if (!c.touching) continue;
     // i receives -force, j receives +force, both at the contact point.
-    moment[c.i] += (c.point - b.position[c.i]) * c.force.transpose();
-    moment[c.j] -= (c.point - b.position[c.j]) * c.force.transpose();
+    const Vec2& force = w.contacts.loads()[k].force;
+    moment[c.i] += (c.point - b.position[c.i]) * force.transpose();
+    moment[c.j] -= (c.point - b.position[c.j]) * force.transpose();
   }
   Sample s;
   double diameters = 0;

@@ -34,6 +34,7 @@ struct PairCase {
 // that the tangential spring has a history), seen in a frame turned by `turn` and shifted.
 struct Outcome {
   Contact contact;
+  ContactLoad load;
   Vec2 position_a, position_b;
 };
 
@@ -59,7 +60,7 @@ Outcome evaluate(ForceLaw& law, const PairCase& pc, double turn, const Vec2& shi
   ExhaustiveNarrowphase narrowphase;
   narrowphase.detect(w, tasks);
   for (int k = 0; k < rounds; ++k) law.compute(w, tasks);
-  return {w.contacts.records()[0], w.bodies.position[0], w.bodies.position[1]};
+  return {w.contacts.records()[0], w.contacts.loads()[0], w.bodies.position[0], w.bodies.position[1]};
 }
 
 std::vector<PairCase> random_cases(Rng& rng, int count) {
@@ -105,32 +106,33 @@ TEST_P(ForceLawConformance, Properties) {
     if (!law->handles(pc.kind_a, pc.kind_b)) continue;
     const Outcome o = evaluate(*law, pc, 0, Vec2(0, 0), 5);
     const Contact& c = o.contact;
+    const ContactLoad& l = o.load;
     if (!c.touching) {
-      EXPECT_EQ(c.force, Vec2(0, 0));
-      EXPECT_EQ(c.torque_i, 0.0);
-      EXPECT_EQ(c.torque_j, 0.0);
+      EXPECT_EQ(l.force, Vec2(0, 0));
+      EXPECT_EQ(l.torque_i, 0.0);
+      EXPECT_EQ(l.torque_j, 0.0);
       continue;
     }
     ++touching;
-    const double scale = c.force.norm() * 0.05 + 1e-300;
+    const double scale = l.force.norm() * 0.05 + 1e-300;
     // Newton's third law holds by construction (i receives -force); the torques must then balance
     // about any point: arbitrary pivots here.
     for (const Vec2& pivot : {Vec2(0, 0), Vec2(0.3, -0.7), Vec2(-2, 5)}) {
-      const double total = c.torque_i + c.torque_j + cross(o.position_a - pivot, Vec2(-c.force)) +
-                           cross(o.position_b - pivot, c.force);
+      const double total = l.torque_i + l.torque_j + cross(o.position_a - pivot, Vec2(-l.force)) +
+                           cross(o.position_b - pivot, l.force);
       EXPECT_NEAR(total, 0.0, 1e-12 * scale * (1 + (o.position_a - pivot).norm())) << info.name;
     }
-    const double fn = c.force.dot(c.normal);
+    const double fn = l.force.dot(c.normal);
     EXPECT_GE(fn, 0.0) << info.name << ": attractive normal force";
-    const double ft = (c.force - fn * c.normal).norm();
+    const double ft = (l.force - fn * c.normal).norm();
     EXPECT_LE(ft, kFriction * fn * (1 + 1e-12) + 1e-300) << info.name << ": friction above mu F_n";
     sliding += fn > 0 && ft > 0.999 * kFriction * fn;
     // Frame invariance: turned and shifted, the same magnitudes.
     const Outcome r = evaluate(*build(info), pc, 1.1, Vec2(3.5, -2.25), 5);
     ASSERT_TRUE(r.contact.touching) << info.name;
-    EXPECT_NEAR(r.contact.force.norm(), c.force.norm(), 1e-9 * c.force.norm()) << info.name;
-    EXPECT_NEAR(r.contact.torque_i, c.torque_i, 1e-9 * (std::abs(c.torque_i) + scale * 0.01)) << info.name;
-    EXPECT_NEAR(r.contact.torque_j, c.torque_j, 1e-9 * (std::abs(c.torque_j) + scale * 0.01)) << info.name;
+    EXPECT_NEAR(r.load.force.norm(), l.force.norm(), 1e-9 * l.force.norm()) << info.name;
+    EXPECT_NEAR(r.load.torque_i, l.torque_i, 1e-9 * (std::abs(l.torque_i) + scale * 0.01)) << info.name;
+    EXPECT_NEAR(r.load.torque_j, l.torque_j, 1e-9 * (std::abs(l.torque_j) + scale * 0.01)) << info.name;
   }
   EXPECT_GT(touching, 100) << info.name << " was exercised on too few contacts";
   EXPECT_GT(sliding, 20) << info.name << ": the friction cap was hardly reached, so it was hardly tested";

@@ -156,12 +156,14 @@ TEST(Hooke, NoForceWithoutOverlapAndNeverAttractive) {
   add_disc(w, 0.01, Vec2(1, 0));
   add_disc(w, 0.01, Vec2(1.0201, 0));  // a gap of 1e-4: no force
   run->sim->run(0, 0, nullptr);
-  for (const Contact& c : w.contacts.records()) {
+  for (std::size_t k = 0; k < w.contacts.size(); ++k) {
+    const Contact& c = w.contacts.records()[k];
+    const Vec2& f = w.contacts.loads()[k].force;
     if (!c.touching) {
-      EXPECT_EQ(c.force, Vec2(0, 0));
+      EXPECT_EQ(f, Vec2(0, 0));
       continue;
     }
-    EXPECT_GE(c.force.dot(c.normal), 0.0) << "pair " << c.i << "," << c.j;
+    EXPECT_GE(f.dot(c.normal), 0.0) << "pair " << c.i << "," << c.j;
   }
   EXPECT_EQ(w.bodies.force[2], Vec2(0, 0));
   EXPECT_EQ(w.bodies.force[3], Vec2(0, 0));
