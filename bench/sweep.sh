@@ -1,30 +1,83 @@
 #!/usr/bin/env bash
 # Throughput sweep: heptagons and discs, N = 1k, 4.5k, 16k, 64k, 1 and 2 threads, with
-# `polydem bench` (dense settled packing, 67 rows deep from 4500 up, warmed up once and saved,
-# then 3 timed repetitions per thread count). Appends to bench/results/sweep-<date>-<commit>.csv
-# with the peak resident memory per particle, the machine's core count and CPU. The whole sweep
-# took 16 minutes on 2 cores (2026-12-13, commit dc2f129), most of it the 64000-heptagon warm-up.
+# `polydem bench` (dense settled packing, 67 rows deep from 4500 up, warmed up once and saved).
 #   bench/sweep.sh [POLYDEM] [N ...]      defaults: build/polydem, 1000 4500 16000 64000
-# The best repetition's stage table of every run goes to stderr.
+#   ROUNDS=R bench/sweep.sh ...           rounds (default 3)
+# This machine's speed drifts by up to 1.5x between spells of minutes, so the configurations
+# are interleaved: every round times each (shape, N, threads) once, 3 repetitions of 1000 steps,
+# and a configuration's figure is the median over the rounds of each round's median. The ratios
+# the goals are stated in (two threads over one, the cost per particle-step from 1k to 64k)
+# thus compare runs made minutes apart, not a sweep's start with its end.
+# Appends to bench/results/sweep-<date>-<commit>.csv with the peak resident memory per particle,
+# the machine's core count and CPU, and prints those ratios. The best repetition's stage table
+# of every run goes to stderr. 3 rounds took 23 minutes on 2 cores (2026-12-14, commit 7ebfaec),
+# 11 of them the warm-ups.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 polydem=${1:-build/polydem}
 shift || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(1000 4500 16000 64000)
+rounds=${ROUNDS:-3}
 # One file per date and commit, so that a file's rows all come from one build.
 out=bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv
-[ -f "$out" ] || echo "shape,particles,threads,steps,contacts_per_particle,particle_steps_per_second,best_particle_steps_per_second,peak_bytes_per_particle,cores,cpu" > "$out"
 work=$(mktemp -d /tmp/polydem-sweep.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 for shape in heptagon disc; do
   for n in "${sizes[@]}"; do
-    # One warm-up (0.5 s simulated, on every core), saved; both thread counts are timed from it.
+    # One warm-up (0.5 s simulated, on every core), saved; every round is timed from it.
+    echo "sweep: warming up $n ${shape}s" >&2
     "$polydem" bench --shape "$shape" --particles "$n" --steps 1 --repeat 1 --save "$work/$shape-$n" > /dev/null 2>&1
-    for threads in 1 2; do
-      json=$("$polydem" bench --from "$work/$shape-$n" --threads "$threads" --steps 1000 --repeat 3)
-      row=$(/usr/bin/python3 -c 'import json,sys; j=json.load(sys.stdin); print(",".join(str(j[k]) for k in ["shape","particles","threads","steps","contacts_per_particle","particle_steps_per_second","best_particle_steps_per_second","peak_bytes_per_particle","cores"]) + ",\"" + j["cpu"] + "\"")' <<< "$json")
-      echo "$row" | tee -a "$out"
+  done
+done
+for round in $(seq "$rounds"); do
+  for shape in heptagon disc; do
+    for n in "${sizes[@]}"; do
+      for threads in 1 2; do
+        echo "sweep: round $round of $rounds, $n ${shape}s, $threads thread(s)" >&2
+        # One JSON object per line, for the summary below.
+        "$polydem" bench --from "$work/$shape-$n" --threads "$threads" --steps 1000 --repeat 3 |
+          /usr/bin/python3 -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' >> "$work/runs.jsonl"
+      done
     done
   done
 done
+/usr/bin/python3 - "$work/runs.jsonl" "$out" "$rounds" <<'EOF'
+import collections, csv, json, os, statistics, sys
+runs_path, out_path, rounds = sys.argv[1], sys.argv[2], int(sys.argv[3])
+runs = collections.defaultdict(list)
+order = []
+for line in open(runs_path):
+    j = json.loads(line)
+    key = (j["shape"], j["particles"], j["threads"])
+    if key not in runs: order.append(key)
+    runs[key].append(j)
+fields = ["shape", "particles", "threads", "steps", "rounds", "contacts_per_particle", "particle_steps_per_second",
+          "best_particle_steps_per_second", "peak_bytes_per_particle", "cores", "cpu"]
+new_file = not os.path.exists(out_path)
+rate = {}
+with open(out_path, "a", newline="") as f:
+    w = csv.writer(f)
+    if new_file: w.writerow(fields)
+    for key in order:
+        js = runs[key]
+        rate[key] = statistics.median(j["particle_steps_per_second"] for j in js)
+        first = js[0]
+        row = [first["shape"], first["particles"], first["threads"], first["steps"], len(js),
+               first["contacts_per_particle"], rate[key], max(j["best_particle_steps_per_second"] for j in js),
+               max(j["peak_bytes_per_particle"] for j in js), first["cores"], first["cpu"]]
+        w.writerow(row)
+        print(",".join(str(x) for x in row))
+print(f"\nsweep: {out_path}, medians of {rounds} interleaved rounds (M particle-steps/s)")
+for shape in sorted({k[0] for k in order}):
+    sizes = sorted({k[1] for k in order if k[0] == shape})
+    for n in sizes:
+        one, two = rate.get((shape, n, 1)), rate.get((shape, n, 2))
+        if one and two:
+            print(f"  {shape} {n}: 1 thread {one / 1e6:.2f}, 2 threads {two / 1e6:.2f}, 2 / 1 = {two / one:.2f}")
+    for threads in (1, 2):
+        r = [rate[(shape, n, threads)] for n in sizes if (shape, n, threads) in rate]
+        if len(r) > 1:
+            print(f"  {shape}, {threads} thread(s): cost per particle-step, slowest size over fastest: "
+                  f"{max(r) / min(r):.2f} (goal: under 1.20)")
+EOF
