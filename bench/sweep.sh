@@ -10,8 +10,8 @@
 # thus compare runs made minutes apart, not a sweep's start with its end.
 # Appends to bench/results/sweep-<date>-<commit>.csv with the peak resident memory per particle,
 # the machine's core count and CPU, and prints those ratios. The best repetition's stage table
-# of every run goes to stderr. 3 rounds took 23 minutes on 2 cores (2026-12-14, commit 7ebfaec),
-# 11 of them the warm-ups.
+# of every run goes to stderr. 3 rounds and the warm-ups took 19 minutes on 2 cores (2026-12-14,
+# commit b9ac141).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 polydem=${1:-build/polydem}
