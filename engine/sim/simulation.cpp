@@ -193,6 +193,9 @@ void Simulation::check_timestep() {
 
 bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle) {
   if (!(world_.dt > 0)) throw SimulationError("no time step set: add 'timestep DT' before 'run'");
+  // Only an exception out of a step (a monitor's, say) leaves the next step's prediction done;
+  // the bodies are then between two steps and cannot be run on.
+  if (head_done_) throw std::logic_error("run: the last run was abandoned half-way into a step");
   ensure_core_stages();
   check_timestep();
   // Forces of the current state, without touching contact history, so that the first
