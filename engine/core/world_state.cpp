@@ -110,7 +110,7 @@ void save_contacts(const ContactTable& contacts, StateWriter& out) {
     out.put(c.distance);
     out.put(c.normal);
     out.put(c.point);
-    out.put<std::int32_t>(c.feature_i);  // four bytes in the file, as before the record held one
+    out.put<std::int32_t>(c.feature_i);  // four bytes in the file (the format kept), one in the record
     out.put<std::int32_t>(c.feature_j);
     out.put(c.tangential_spring);
     out.put(c.old_area);

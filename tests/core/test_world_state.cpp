@@ -136,6 +136,30 @@ TEST(WorldState, ShapesKeepTheirIndicesAndContactsEveryField) {
   }
 }
 
+TEST(WorldState, AClosestCornerOutOfRangeIsRefused) {
+  // The record keeps a corner index in a byte, the file in four: a corrupt index beyond any
+  // polygon's corners must not be cut down to a byte and used.
+  World w = sample_world();
+  w.contacts.records()[0].feature_i = kMaxPolygonCorners;
+  StateWriter out;
+  save_world(w, out);
+  World r;
+  StateReader in(out.bytes(), "test");
+  try {
+    load_world(in, r);
+    ADD_FAILURE() << "a corner index of " << kMaxPolygonCorners << " was taken";
+  } catch (const StateError& e) {
+    EXPECT_NE(std::string(e.what()).find("closest corner is out of range"), std::string::npos) << e.what();
+  }
+  w.contacts.records()[0].feature_i = kMaxPolygonCorners - 1;  // the last corner is fine
+  StateWriter fine;
+  save_world(w, fine);
+  World ok;
+  StateReader again(fine.bytes(), "test");
+  EXPECT_NO_THROW(load_world(again, ok));
+  EXPECT_EQ(ok.contacts.records()[0].feature_i, kMaxPolygonCorners - 1);
+}
+
 TEST(WorldState, AContactOutsideTheStoreIsRefused) {
   World w = sample_world();
   w.contacts.records().push_back(Contact{});
