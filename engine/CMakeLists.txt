@@ -21,6 +21,8 @@ add_library(polydem_engine SHARED
   geom/polygon_overlap.cpp
   geom/crossing_overlap.cpp
   sim/simulation.cpp
+  sim/fused_pass.cpp
+  sim/ordered_pass.cpp
   sim/stage_table.cpp
   sim/simulation_state.cpp
   io/atomic_file.cpp

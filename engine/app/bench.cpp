@@ -248,6 +248,9 @@ int bench_command(int argc, char** argv) {
       << ",\n  \"threads\": " << threads << ",\n  \"share_passes\": " << json_string(adaptive ? "auto" : "always")
       << ",\n  \"steps_alone\": " << sim.sharing().alone_steps()  // warm-up and timed steps together
       << ",\n  \"steps\": " << steps << ",\n  \"warmup\": " << warmup
+      << ",\n  \"steps_in_one_pass\": " << sim.one_pass_steps()  // warm-up and timed steps together
+      << ",\n  \"blocks_set_aside\": " << sim.ordered_pass().deferred_blocks()
+      << ",\n  \"set_aside_waited\": " << sim.ordered_pass().waits()
       << ",\n  \"from\": " << json_string(from)
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
       << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)

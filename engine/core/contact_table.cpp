@@ -93,11 +93,16 @@ void ContactTable::index_bodies(std::size_t body_count) {
   offsets_.assign(body_count + 1, 0);
   // From the keys, not the records: the engine builds the index while the records are being
   // carried over (the same pass, another worker).
+  owned_.assign(body_count + 1, 0);
   for (const Pair& p : keys_) {
     ++offsets_[p.i + 1];
     ++offsets_[p.j + 1];
+    ++owned_[p.i + 1];
   }
-  for (std::size_t b = 0; b < body_count; ++b) offsets_[b + 1] += offsets_[b];
+  for (std::size_t b = 0; b < body_count; ++b) {
+    offsets_[b + 1] += offsets_[b];
+    owned_[b + 1] += owned_[b];
+  }
   by_body_.resize(offsets_[body_count]);
   // Filling in record order keeps each body's list in canonical order.
   std::vector<std::uint32_t>& fill = fill_;

@@ -99,6 +99,10 @@ class ContactTable {
   // and with no contacts at all the vector is empty, where v[k] is undefined (UBSan found both).
   const BodyContact* body_begin(std::size_t body) const { return by_body_.data() + offsets_[body]; }
   const BodyContact* body_end(std::size_t body) const { return by_body_.data() + offsets_[body + 1]; }
+  // The first record whose i is `body` or more (records are sorted by i): the records [from(b),
+  // from(b + 1)) are those body b has with bodies after it. Indexed with the bodies, for any
+  // body up to and including body_count.
+  std::size_t records_from(std::size_t body) const { return owned_[body]; }
 
  private:
   void structure_changed();
@@ -107,7 +111,7 @@ class ContactTable {
   std::vector<ContactLoad> loads_;
   PairList keys_;  // (i, j) of records_, in the same order: the cheap "did anything change?"
   PairList old_keys_;  // keys of spare_ while a staged update is carried over
-  std::vector<std::uint32_t> offsets_, fill_;
+  std::vector<std::uint32_t> offsets_, fill_, owned_;
   std::vector<BodyContact> by_body_;
   // The per-body index matches records_ for this many bodies; SIZE_MAX when it must be rebuilt.
   std::size_t indexed_bodies_ = static_cast<std::size_t>(-1);

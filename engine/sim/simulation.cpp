@@ -1,5 +1,7 @@
 #include "simulation.hpp"
 
+#include "fused_pass.hpp"
+
 #include <array>
 #include <chrono>
 #include <initializer_list>
@@ -11,64 +13,6 @@
 
 namespace polydem {
 namespace {
-
-// One kernel of a fused pass: a part of the step and a callable on [begin, end), by reference
-// (no std::function, whose captures may allocate, in the step loop).
-struct PassKernel {
-  StagePart part;
-  void (*call)(const void* callable, std::size_t begin, std::size_t end);
-  const void* callable;
-};
-
-template <class F>
-PassKernel kernel(StagePart part, const F& f) {
-  return {part, [](const void* c, std::size_t begin, std::size_t end) { (*static_cast<const F*>(c))(begin, end); },
-          &f};
-}
-
-// Runs the kernels one after the other on every block of [0, n) in one parallel pass, so the
-// threads are woken and awaited once for all of them, and charges the pass to their parts in
-// proportion to what the blocks measured of each. A `side` task (its range is empty) runs once,
-// as the pass's first item, beside the blocks: work that needs no block's results.
-void fused_pass(TaskSystem& tasks, StageTimers& timers, std::vector<PassClock>& clocks, std::size_t n,
-                std::size_t grain, std::initializer_list<PassKernel> kernels, const PassKernel* side = nullptr) {
-  if (kernels.size() + (side ? 1 : 0) > PassClock::kParts) throw std::logic_error("fused_pass: too many kernels");
-  clocks.assign(tasks.workers(), PassClock{});
-  const std::size_t skip = side ? 1 : 0, items = TaskSystem::block_count(n, grain) + skip;
-  // One item per block, so the blocks are exactly those of parallel_for(n, grain).
-  tasks.parallel_for(items, 1, [&](std::size_t first, std::size_t last, unsigned worker) {
-    for (std::size_t item = first; item < last; ++item) {
-      std::uint64_t start = PassClock::now();
-      if (item < skip) {
-        side->call(side->callable, 0, 0);
-        clocks[worker].ticks[kernels.size()] += static_cast<double>(PassClock::now() - start);
-        continue;
-      }
-      const std::size_t begin = (item - skip) * grain, end = std::min(n, begin + grain);
-      std::size_t k = 0;
-      for (const PassKernel& kernel : kernels) {
-        kernel.call(kernel.callable, begin, end);
-        const std::uint64_t now = PassClock::now();
-        clocks[worker].ticks[k++] += static_cast<double>(now - start);
-        start = now;
-      }
-    }
-  });
-  std::array<StageTimers::Share, PassClock::kParts> shares{};
-  const std::size_t parts = kernels.size() + skip;
-  double total = 0;
-  for (const PassClock& c : clocks)
-    for (std::size_t k = 0; k < parts; ++k) total += c.ticks[k];
-  std::size_t k = 0;
-  auto share = [&](StagePart part) {
-    double ticks = 0;
-    for (const PassClock& c : clocks) ticks += c.ticks[k];
-    shares[k++] = {part, total > 0 ? ticks / total : 1.0 / static_cast<double>(parts)};
-  };
-  for (const PassKernel& kernel : kernels) share(kernel.part);
-  if (side) share(side->part);
-  timers.lap_shares(shares.data(), parts);
-}
 
 // The engine's defaults: the simple, obviously correct set.
 constexpr std::pair<StageKind, const char*> kDefaultStages[] = {
@@ -226,12 +170,17 @@ bool Simulation::advance(long long steps, long long total_steps, RunMonitor* mon
   const bool adaptive = adaptive_sharing && tasks_.workers() > 1;
   struct Shared {  // whatever ends the loop, the task system shares again afterwards
     TaskSystem& tasks;
-    ~Shared() { tasks.set_alone(false); }
-  } shared_after{tasks_};
+    bool& alone;
+    ~Shared() {
+      tasks.set_alone(false);
+      alone = false;
+    }
+  } shared_after{tasks_, alone_};
   while (position_.steps_done < steps && !position_.settled) {
     const bool fuse = fuse_steps && position_.steps_done + 1 < steps && quiet_after(world_.step + 1, monitor);
     if (adaptive) {
-      tasks_.set_alone(sharing_.alone());
+      alone_ = sharing_.alone();
+      tasks_.set_alone(alone_);
       const auto start = std::chrono::steady_clock::now();
       step(fuse);
       sharing_.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -302,7 +251,9 @@ double Simulation::heap_agitation() const {
   return (energy / n) / ((mass / n) * g * (diameter / n));
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces() { contact_pass(find_contacts()); }
+
+bool Simulation::find_contacts() {
   // A pair set the broadphase did not change, which the table was staged with last (nothing
   // renumbered or restored it since), needs no compare: at 64 000 discs the copy and compare
   // of an unchanged set took 0.4 ms a step, serial.
@@ -311,6 +262,10 @@ void Simulation::compute_forces() {
   const bool changed = (found.changed || table.key_version() != staged_keys_) && table.stage(*found.pairs);
   staged_keys_ = table.key_version();
   timers_.lap(StagePart::Broadphase);
+  return changed;
+}
+
+void Simulation::contact_pass(bool changed) {
   // Block by block: the contact table carries each record's history over to the new pair set,
   // the narrowphase detects, the force law loads, all while the block is in one core's cache,
   // and the threads synchronise once for the three.
@@ -326,6 +281,29 @@ void Simulation::compute_forces() {
              {kernel(StagePart::Broadphase, carry), kernel(StagePart::Narrowphase, detect),
               kernel(StagePart::Force, load)},
              &side);
+}
+
+void Simulation::whole_step_pass(bool and_next_head) {
+  // The pair set is the last step's: no history to carry, and the per-body index stands.
+  world_.contacts.index_bodies(world_.bodies.size());
+  if (world_.contacts.loads().size() != world_.contacts.size())
+    throw std::logic_error("whole_step_pass: contact loads not sized with the records");
+  const auto detect = [&](std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); };
+  const auto load = [&](std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); };
+  const auto sum = [&](std::size_t begin, std::size_t end) { sum_range(begin, end); };
+  const auto correct = [&](std::size_t begin, std::size_t end) { integrator_->correct_range(world_, begin, end); };
+  const auto predict = [&](std::size_t begin, std::size_t end) { predict_range(begin, end); };
+  const auto pose = [&](std::size_t begin, std::size_t end) { pose_range(begin, end); };
+  const unsigned segments = alone_ ? 1 : tasks_.workers();
+  const std::initializer_list<PassKernel> contacts{kernel(StagePart::Narrowphase, detect), kernel(StagePart::Force, load)};
+  if (and_next_head)
+    ordered_.run(tasks_, segments, world_.contacts, world_.bodies.size(), contacts,
+                 {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct), kernel(StagePart::Predict, predict),
+                  kernel(StagePart::Broadphase, pose)},
+                 timers_);
+  else
+    ordered_.run(tasks_, segments, world_.contacts, world_.bodies.size(), contacts,
+                 {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)}, timers_);
 }
 
 void Simulation::predict_range(std::size_t begin, std::size_t end) {
@@ -356,9 +334,15 @@ void Simulation::step(bool fuse_next) {
   // a pour adds one particle every hundred steps or so.
   if (world_.bodies.layout_version() != posed_layout_) world_.corners.update(world_, tasks_);
   timers_.lap(StagePart::Sources);
-  compute_forces();
-  if (fuse_next) posed_layout_ = world_.corners.prepare(world_);
-  sum_forces(true, fuse_next);
+  const bool changed = find_contacts();
+  if (fuse_next) posed_layout_ = world_.corners.prepare(world_);  // sizes only: nothing came or went since
+  if (!changed && one_pass_per_step) {
+    whole_step_pass(fuse_next);
+    ++one_pass_steps_;
+  } else {
+    contact_pass(changed);
+    sum_forces(true, fuse_next);
+  }
   head_done_ = fuse_next;
   fused_steps_ += fuse_next;
   world_.time += world_.dt;
@@ -375,30 +359,7 @@ void Simulation::sum_forces(bool and_correct, bool and_next_head) {
   timers_.lap(StagePart::Sum);
   const std::vector<ContactLoad>& loads = table.loads();
   if (loads.size() != table.size()) throw std::logic_error("sum_forces: contact loads not sized with the records");
-  const Vec2 g = world_.gravity;
-  // Each body's sum in its contacts' canonical order, whichever thread makes it; the corrector
-  // then moves the block's bodies while their sums are in cache, in the same pass. Contacts apart
-  // add a load of +0, which leaves every sum's bits as skipping them would (a sum that starts at
-  // +0 is never -0).
-  const auto sum = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      Vec2 f(0, 0);
-      double t = 0;
-      for (auto* bc = table.body_begin(i); bc != table.body_end(i); ++bc) {
-        const ContactLoad& c = loads[bc->contact];
-        if (bc->sign > 0) {
-          f += c.force;
-          t += c.torque_j;
-        } else {
-          f -= c.force;
-          t += c.torque_i;
-        }
-      }
-      if (!b.fixed(i)) f += b.mass[i] * g;
-      b.force[i] = f;
-      b.torque[i] = t;
-    }
-  };
+  const auto sum = [&](std::size_t begin, std::size_t end) { sum_range(begin, end); };
   const auto correct = [&](std::size_t begin, std::size_t end) {
     if (and_correct) integrator_->correct_range(world_, begin, end);
   };
@@ -415,6 +376,34 @@ void Simulation::sum_forces(bool and_correct, bool and_next_head) {
   fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
              {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct), kernel(StagePart::Predict, predict),
               kernel(StagePart::Broadphase, pose)});
+}
+
+void Simulation::sum_range(std::size_t begin, std::size_t end) {
+  ParticleStore& b = world_.bodies;
+  const ContactTable& table = world_.contacts;
+  const std::vector<ContactLoad>& loads = table.loads();
+  const Vec2 g = world_.gravity;
+  // Each body's sum in its contacts' canonical order, whichever thread makes it; the corrector
+  // then moves the block's bodies while their sums are in cache, in the same pass. Contacts apart
+  // add a load of +0, which leaves every sum's bits as skipping them would (a sum that starts at
+  // +0 is never -0).
+  for (std::size_t i = begin; i < end; ++i) {
+    Vec2 f(0, 0);
+    double t = 0;
+    for (auto* bc = table.body_begin(i); bc != table.body_end(i); ++bc) {
+      const ContactLoad& c = loads[bc->contact];
+      if (bc->sign > 0) {
+        f += c.force;
+        t += c.torque_j;
+      } else {
+        f -= c.force;
+        t += c.torque_i;
+      }
+    }
+    if (!b.fixed(i)) f += b.mass[i] * g;
+    b.force[i] = f;
+    b.torque[i] = t;
+  }
 }
 
 void Simulation::check_state() const {

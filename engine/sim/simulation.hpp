@@ -16,6 +16,7 @@
 #include "../core/world.hpp"
 #include "../sched/sharing_policy.hpp"
 #include "../sched/task_system.hpp"
+#include "ordered_pass.hpp"
 #include "stage_timers.hpp"
 
 namespace polydem {
@@ -125,6 +126,14 @@ class Simulation {
   bool fuse_steps = true;
   // How many steps ended in a pass fused with the next step's first.
   long long fused_steps() const { return fused_steps_; }
+  // Run a step whose pair set did not change (no box left its skin, nothing came or went) in one
+  // pass instead of two: each block of bodies is measured, loaded, summed and corrected (and
+  // predicted and posed for the next step) while in cache, and the threads are woken and
+  // awaited once a step (sim/ordered_pass.hpp). Never changes a result; off only to test that.
+  bool one_pass_per_step = true;
+  // How many steps ran in one pass.
+  long long one_pass_steps() const { return one_pass_steps_; }
+  const OrderedPass& ordered_pass() const { return ordered_; }
 
  private:
   // `act`: let a source insert and a boundary create its walls now (not when resuming).
@@ -135,7 +144,15 @@ class Simulation {
   void load_loop_state(StateReader& in);
   void load_stage_states(StateReader& in);
   void ensure_core_stages();
-  void compute_forces();  // poses and boxes, broadphase, detection and force law
+  void compute_forces();  // broadphase, then the contact pass
+  // The broadphase's pair set, staged in the contact table; whether it changed.
+  bool find_contacts();
+  // History carried over (if `changed`), detection and force law, in one pass over the records.
+  void contact_pass(bool changed);
+  // A step's contact pass and sum pass as one (one_pass_per_step), for an unchanged pair set.
+  void whole_step_pass(bool and_next_head);
+  // Each body's force and torque: its contacts' loads in canonical order, and gravity.
+  void sum_range(std::size_t begin, std::size_t end);
   // One step; with `fuse_next`, its last pass also predicts and poses for the next one.
   void step(bool fuse_next);
   // Whether nothing looks at the bodies after step `step` (see fuse_steps).
@@ -160,6 +177,9 @@ class Simulation {
   SharingPolicy sharing_;
   long long steps_run_ = 0;
   long long fused_steps_ = 0;
+  long long one_pass_steps_ = 0;
+  OrderedPass ordered_;
+  bool alone_ = false;  // this step runs on the caller alone (adaptive sharing)
 
   std::unique_ptr<Broadphase> broadphase_;
   std::unique_ptr<Narrowphase> narrowphase_;

@@ -23,7 +23,7 @@ inline constexpr const char* kStagePartNames[kStageParts] = {
 // cache line each, so that two workers never write one line), in ticks: only their ratios are
 // used, to share the pass's time among its parts.
 struct alignas(64) PassClock {
-  static constexpr std::size_t kParts = 4;
+  static constexpr std::size_t kParts = 8;
   double ticks[kParts] = {};
   // The processor's time-stamp counter where there is one: 11 ns a read on this project's VM
   // against 28 for steady_clock, and a fused pass reads it after every kernel of every block

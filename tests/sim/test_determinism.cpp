@@ -93,6 +93,40 @@ TEST(Determinism, StepsFusedOrPassByPassGiveTheSameState) {
   }
 }
 
+// A step whose pair set did not change runs in one pass (Simulation::one_pass_per_step): each
+// thread walks its segment of the bodies, block by block, measuring, loading, summing and
+// correcting, and sets aside the blocks whose contacts an earlier segment holds. Same kernels,
+// same order per body: the same bits as two passes a step, on 1, 2 and 3 threads (3 segments
+// of the 904 discs and walls: a block may need records of two earlier segments), with the steps
+// fused and not.
+TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
+  for (const char* text : {kCase, kPolygonPour}) {
+    const std::string plain_dir = test::temp_dir("two_passes");
+    auto plain = test::prepare_case(text, 1, plain_dir);
+    plain->sim->one_pass_per_step = false;
+    plain->sim->fuse_steps = false;
+    plain->sim->execute(plain->script, nullptr);
+    ASSERT_EQ(plain->sim->one_pass_steps(), 0);
+    for (bool fuse : {true, false})
+      for (unsigned threads : {1u, 2u, 3u}) {
+        const std::string dir = test::temp_dir("one_pass");
+        auto one = test::prepare_case(text, threads, dir);
+        one->sim->fuse_steps = fuse;
+        one->sim->execute(one->script, nullptr);
+        const long long steps = one->sim->steps_run();
+        const std::string what = std::to_string(threads) + " threads" + (fuse ? ", fused" : "");
+        // Steps on which the pair set changed (a box left its skin, a particle came) took two passes.
+        EXPECT_GT(one->sim->one_pass_steps(), steps / 3) << what;
+        EXPECT_LT(one->sim->one_pass_steps(), steps) << what;
+        if (threads > 1) EXPECT_GT(one->sim->ordered_pass().deferred_blocks(), 0u) << what;
+        EXPECT_EQ(state_hash(one->world().bodies), state_hash(plain->world().bodies)) << what;
+        EXPECT_EQ(one->world().contacts.size(), plain->world().contacts.size()) << what;
+        if (text == kPolygonPour)
+          EXPECT_EQ(test::slurp(plain_dir + "/thermo.csv"), test::slurp(dir + "/thermo.csv")) << what;
+      }
+  }
+}
+
 TEST(Determinism, DifferentSeedsGiveDifferentStates) {
   // Guards the test above against a hash that ignores the state.
   auto a = test::run_case(kCase, 2);
