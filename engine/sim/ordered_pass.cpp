@@ -16,7 +16,6 @@ constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
 struct OrderedPass::Job {
   const ContactTable& table;
-  std::size_t bodies;
   const PassKernel* contact;
   std::size_t contact_count;
   const PassKernel* body;
@@ -63,11 +62,10 @@ void OrderedPass::run(TaskSystem& tasks, unsigned segments, const ContactTable& 
   }
   clocks_.assign(segments, PassClock{});
   deferred_.assign(segments, 0);
-  aborted_.store(false);
-
   finish_.assign(segments, 0.0);
-  const Job job{table,        bodies, contact_kernels.begin(), contact_kernels.size(), body_kernels.begin(),
-                body_kernels.size(), PassClock::now()};
+  aborted_.store(false);
+  const Job job{table, contact_kernels.begin(), contact_kernels.size(), body_kernels.begin(), body_kernels.size(),
+                PassClock::now()};
   tasks.parallel_for(segments, 1, [&](std::size_t first, std::size_t last, unsigned) {
     for (std::size_t k = first; k < last; ++k) run_segment(job, k);
   });

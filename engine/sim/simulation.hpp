@@ -121,8 +121,9 @@ class Simulation {
   // whenever nothing looks at the bodies between the two steps: no observer acts (
   // Observer::observes_at), no checkpoint, state check or settle test falls due, the run goes
   // on and no stop was asked for. The threads are then woken twice a step instead of three
-  // times, and the bodies are read once for both. Never changes a result (the kernels are the
-  // same, per body, in the same order); off only to test that.
+  // times (once with one_pass_per_step, below), and the bodies are read once for both. Never
+  // changes a result (the kernels are the same, per body, in the same order); off only to test
+  // that.
   bool fuse_steps = true;
   // How many steps ended in a pass fused with the next step's first.
   long long fused_steps() const { return fused_steps_; }

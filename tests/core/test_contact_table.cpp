@@ -126,6 +126,9 @@ TEST(ContactTable, IndexBodiesCanonicalOrderAndSigns) {
   EXPECT_TRUE(same(list(3), {{4, +1}}));
   EXPECT_TRUE(same(list(4), {{3, +1}}));
   EXPECT_TRUE(list(5).empty());
+  // The records each body has with bodies after it: from the first whose i is that body.
+  const std::size_t from[] = {0, 2, 4, 5, 5, 5, 5};
+  for (std::size_t b = 0; b <= 6; ++b) EXPECT_EQ(t.records_from(b), from[b]) << "body " << b;
 }
 
 TEST(ContactTable, IndexBodiesAfterShrinking) {

@@ -118,11 +118,14 @@ TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
         // Steps on which the pair set changed (a box left its skin, a particle came) took two passes.
         EXPECT_GT(one->sim->one_pass_steps(), steps / 3) << what;
         EXPECT_LT(one->sim->one_pass_steps(), steps) << what;
-        if (threads > 1) EXPECT_GT(one->sim->ordered_pass().deferred_blocks(), 0u) << what;
+        if (threads > 1) {
+          EXPECT_GT(one->sim->ordered_pass().deferred_blocks(), 0u) << what;
+        }
         EXPECT_EQ(state_hash(one->world().bodies), state_hash(plain->world().bodies)) << what;
         EXPECT_EQ(one->world().contacts.size(), plain->world().contacts.size()) << what;
-        if (text == kPolygonPour)
+        if (text == kPolygonPour) {
           EXPECT_EQ(test::slurp(plain_dir + "/thermo.csv"), test::slurp(dir + "/thermo.csv")) << what;
+        }
       }
   }
 }
