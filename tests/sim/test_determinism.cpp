@@ -107,26 +107,26 @@ TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
     plain->sim->fuse_steps = false;
     plain->sim->execute(plain->script, nullptr);
     ASSERT_EQ(plain->sim->one_pass_steps(), 0);
-    for (bool fuse : {true, false})
-      for (unsigned threads : {1u, 2u, 3u}) {
-        const std::string dir = test::temp_dir("one_pass");
-        auto one = test::prepare_case(text, threads, dir);
-        one->sim->fuse_steps = fuse;
-        one->sim->execute(one->script, nullptr);
-        const long long steps = one->sim->steps_run();
-        const std::string what = std::to_string(threads) + " threads" + (fuse ? ", fused" : "");
-        // Steps on which the pair set changed (a box left its skin, a particle came) took two passes.
-        EXPECT_GT(one->sim->one_pass_steps(), steps / 3) << what;
-        EXPECT_LT(one->sim->one_pass_steps(), steps) << what;
-        if (threads > 1) {
-          EXPECT_GT(one->sim->ordered_pass().deferred_blocks(), 0u) << what;
-        }
-        EXPECT_EQ(state_hash(one->world().bodies), state_hash(plain->world().bodies)) << what;
-        EXPECT_EQ(one->world().contacts.size(), plain->world().contacts.size()) << what;
-        if (text == kPolygonPour) {
-          EXPECT_EQ(test::slurp(plain_dir + "/thermo.csv"), test::slurp(dir + "/thermo.csv")) << what;
-        }
+    // Fused on 1, 2 and 3 threads; not fused on 2 (a run under ThreadSanitizer takes minutes).
+    for (const auto& [fuse, threads] : {std::pair{true, 1u}, {true, 2u}, {true, 3u}, {false, 2u}}) {
+      const std::string dir = test::temp_dir("one_pass");
+      auto one = test::prepare_case(text, threads, dir);
+      one->sim->fuse_steps = fuse;
+      one->sim->execute(one->script, nullptr);
+      const long long steps = one->sim->steps_run();
+      const std::string what = std::to_string(threads) + " threads" + (fuse ? ", fused" : "");
+      // Steps on which the pair set changed (a box left its skin, a particle came) took two passes.
+      EXPECT_GT(one->sim->one_pass_steps(), steps / 3) << what;
+      EXPECT_LT(one->sim->one_pass_steps(), steps) << what;
+      if (threads > 1) {
+        EXPECT_GT(one->sim->ordered_pass().deferred_blocks(), 0u) << what;
       }
+      EXPECT_EQ(state_hash(one->world().bodies), state_hash(plain->world().bodies)) << what;
+      EXPECT_EQ(one->world().contacts.size(), plain->world().contacts.size()) << what;
+      if (text == kPolygonPour) {
+        EXPECT_EQ(test::slurp(plain_dir + "/thermo.csv"), test::slurp(dir + "/thermo.csv")) << what;
+      }
+    }
   }
 }
 
