@@ -26,6 +26,16 @@ PassKernel kernel(StagePart part, const F& f) {
           &f};
 }
 
+// A kernel that calls `Method` of `self` on [begin, end).
+template <auto Method, class T>
+PassKernel method_kernel(StagePart part, T& self) {
+  return {part,
+          [](const void* c, std::size_t begin, std::size_t end) {
+            (static_cast<T*>(const_cast<void*>(c))->*Method)(begin, end);
+          },
+          &self};
+}
+
 // Runs the kernels one after the other on every block of [0, n) in one parallel pass, and
 // charges the pass to their parts in proportion to what the blocks measured of each. A `side`
 // task (its range is empty) runs once, as the pass's first item, beside the blocks: work that

@@ -29,36 +29,41 @@ void OrderedPass::run(TaskSystem& tasks, unsigned segments, const ContactTable& 
   const std::size_t kernels = contact_kernels.size() + body_kernels.size();
   if (kernels > kWaitSlot) throw std::logic_error("OrderedPass: too many kernels");
   segments = std::max(1u, std::min(segments, tasks.workers()));
+  // One cut for passes on one thread, one for shared passes: steps that alternate between the
+  // two (--share-passes auto timing both) find the shared cut and tails as they left them.
+  cut_ = segments == 1 ? &alone_cut_ : &shared_cut_;
+  std::vector<std::size_t>& split = cut_->split;
+  std::vector<std::size_t>& needed = cut_->needed;
   // A new body count or segment count starts from equal shares of the bodies.
-  if (split_.size() != segments + 1u || split_.back() != bodies) {
-    split_.resize(segments + 1);
-    for (unsigned k = 0; k <= segments; ++k) split_[k] = bodies * k / segments;
+  if (split.size() != segments + 1u || split.back() != bodies) {
+    split.resize(segments + 1);
+    for (unsigned k = 0; k <= segments; ++k) split[k] = bodies * k / segments;
   }
-  if (progress_size_ != segments) {
+  if (progress_size_ < segments) {
     progress_ = std::make_unique<Progress[]>(segments);
     progress_size_ = segments;
-    set_aside_.assign(segments, {});
   }
+  if (set_aside_.size() < segments) set_aside_.resize(segments);
   record_split_.resize(segments + 1);
-  for (unsigned k = 0; k <= segments; ++k) record_split_[k] = table.records_from(split_[k]);
+  for (unsigned k = 0; k <= segments; ++k) record_split_[k] = table.records_from(split[k]);
   // Each segment's tail: its last blocks, from the one holding the earliest record (past its first
   // block) that the next segment's bodies needed in the last pass. It is measured first, so
   // that the next segment's first bodies need not wait for this one to reach its end.
-  if (needed_.size() != segments) needed_.assign(segments, kNone);
+  if (needed.size() != segments) needed.assign(segments, kNone);
   tail_body_.resize(segments);
   tail_record_.resize(segments);
   for (unsigned k = 0; k < segments; ++k) {
-    std::size_t tail = split_[k + 1];
-    const std::size_t r = needed_[k];
+    std::size_t tail = split[k + 1];
+    const std::size_t r = needed[k];
     if (r < table.size()) {
       const std::size_t body = table.records()[r].i;
-      if (body >= split_[k] && body < split_[k + 1]) tail = split_[k] + (body - split_[k]) / kBodyGrain * kBodyGrain;
+      if (body >= split[k] && body < split[k + 1]) tail = split[k] + (body - split[k]) / kBodyGrain * kBodyGrain;
     }
     tail_body_[k] = tail;
     tail_record_[k] = table.records_from(tail);
-    needed_[k] = kNone;
+    needed[k] = kNone;
     progress_[k].records.store(record_split_[k]);
-    progress_[k].tail_done.store(tail == split_[k + 1]);
+    progress_[k].tail_done.store(tail == split[k + 1]);
   }
   clocks_.assign(segments, PassClock{});
   deferred_.assign(segments, 0);
@@ -84,7 +89,7 @@ void OrderedPass::run_segment(const Job& job, std::size_t k) {
   PassClock& clock = clocks_[k];
   std::vector<std::pair<std::size_t, std::size_t>>& aside = set_aside_[k];
   aside.clear();
-  const std::size_t first = split_[k], last = split_[k + 1];
+  const std::size_t first = cut_->split[k], last = cut_->split[k + 1];
   std::uint64_t start = PassClock::now();
   auto timed = [&](const PassKernel* kernels, std::size_t count, std::size_t slot, std::size_t begin, std::size_t end) {
     for (std::size_t n = 0; n < count; ++n) {
@@ -141,14 +146,14 @@ bool OrderedPass::ready(const ContactTable& table, std::size_t k, std::size_t b0
   // A body's contacts are listed in record order, so those in earlier segments come first.
   const std::size_t own = record_split_[k];
   // The previous segment's records past its first block: what its tail should hold next time.
-  const std::size_t past_first = table.records_from(std::min(split_[k - 1] + kBodyGrain, split_[k]));
+  const std::size_t past_first = table.records_from(std::min(cut_->split[k - 1] + kBodyGrain, cut_->split[k]));
   bool all = true;
   for (std::size_t b = b0; b < b1; ++b)
     for (auto* bc = table.body_begin(b); bc != table.body_end(b) && bc->contact < own; ++bc) {
       const std::size_t r = bc->contact;
       std::size_t e = k - 1;
       while (r < record_split_[e]) --e;
-      if (e == k - 1 && r >= past_first) needed_[e] = std::min(needed_[e], r);
+      if (e == k - 1 && r >= past_first) cut_->needed[e] = std::min(cut_->needed[e], r);
       const bool done = r < progress_[e].records.load() || (r >= tail_record_[e] && progress_[e].tail_done.load());
       all = all && done;
     }
@@ -164,7 +169,8 @@ void OrderedPass::published() {
 }
 
 void OrderedPass::rebalance(std::size_t bodies) {
-  const std::size_t segments = split_.size() - 1;
+  std::vector<std::size_t>& split = cut_->split;
+  const std::size_t segments = split.size() - 1;
   if (segments < 2) return;
   // What to even out is when the segments finish, not their work: a helper starts a wake-up
   // later than the caller (tens of microseconds on a virtual machine), and the caller, which
@@ -173,23 +179,24 @@ void OrderedPass::rebalance(std::size_t bodies) {
   double total = 0;
   for (std::size_t k = 0; k < segments; ++k) {
     cost[k] -= clocks_[k].ticks[kWaitSlot];  // waiting for another segment's records is not its own time
-    if (!(cost[k] > 0) || split_[k + 1] == split_[k]) return;  // nothing measured to go by
+    if (!(cost[k] > 0) || split[k + 1] == split[k]) return;  // nothing measured to go by
     total += cost[k];
   }
   // Each segment's time spread evenly over its bodies; the cut where the running sum reaches
   // its share, approached a quarter of the way per step (one step's clocks are noisy).
   std::size_t j = 0;
   double before = 0;
-  std::vector<std::size_t> next(split_);
+  std::vector<std::size_t>& next = next_split_;
+  next = split;
   for (std::size_t k = 1; k < segments; ++k) {
     const double target = total * static_cast<double>(k) / static_cast<double>(segments);
     while (j + 1 < segments && before + cost[j] < target) before += cost[j++];
-    const double width = static_cast<double>(split_[j + 1] - split_[j]);
-    const double at = static_cast<double>(split_[j]) + width * std::clamp((target - before) / cost[j], 0.0, 1.0);
-    const double moved = static_cast<double>(split_[k]) + 0.25 * (at - static_cast<double>(split_[k]));
+    const double width = static_cast<double>(split[j + 1] - split[j]);
+    const double at = static_cast<double>(split[j]) + width * std::clamp((target - before) / cost[j], 0.0, 1.0);
+    const double moved = static_cast<double>(split[k]) + 0.25 * (at - static_cast<double>(split[k]));
     next[k] = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(moved)), next[k - 1], bodies);
   }
-  split_.swap(next);
+  split.swap(next);
 }
 
 }  // namespace polydem

@@ -46,7 +46,7 @@ class OrderedPass {
            std::initializer_list<PassKernel> contact_kernels, std::initializer_list<PassKernel> body_kernels,
            StageTimers& timers);
   // Where the segments were cut in the last pass (segments + 1 body indices).
-  const std::vector<std::size_t>& split() const { return split_; }
+  const std::vector<std::size_t>& split() const { return cut_->split; }
   // Body blocks so far whose kernels waited for another segment's records (set aside, or asleep).
   std::uint64_t deferred_blocks() const { return deferred_total_; }
   // Of those, how many found the other segment short of them and slept.
@@ -66,9 +66,15 @@ class OrderedPass {
   // Moves the cuts a part of the way towards equal measured time per segment.
   void rebalance(std::size_t bodies);
 
-  std::vector<std::size_t> split_, record_split_;
+  struct Cut {
+    std::vector<std::size_t> split;   // segments + 1 body indices
+    std::vector<std::size_t> needed;  // per segment: the earliest record its successor needed
+  };
+  Cut alone_cut_, shared_cut_;
+  std::vector<std::size_t> next_split_;  // rebalance's scratch
+  Cut* cut_ = &alone_cut_;
+  std::vector<std::size_t> record_split_;             // the records' cut: records_from(split)
   std::vector<std::size_t> tail_body_, tail_record_;  // where each segment's tail starts
-  std::vector<std::size_t> needed_;  // per segment: the earliest record its successor needed
   std::unique_ptr<Progress[]> progress_;
   std::size_t progress_size_ = 0;
   std::vector<PassClock> clocks_;  // one per segment; ticks[kWaitSlot]: time asleep

@@ -272,14 +272,12 @@ void Simulation::contact_pass(bool changed) {
   const auto carry = [&](std::size_t begin, std::size_t end) {
     if (changed) world_.contacts.carry_over(begin, end);
   };
-  const auto detect = [&](std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); };
-  const auto load = [&](std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); };
   // The per-body index of the new pair set, for the sums of the next pass, beside the blocks.
   const auto index = [&](std::size_t, std::size_t) { world_.contacts.index_bodies(world_.bodies.size()); };
   const PassKernel side = kernel(StagePart::Sum, index);
   fused_pass(tasks_, timers_, clocks_, world_.contacts.size(), kContactGrain,
-             {kernel(StagePart::Broadphase, carry), kernel(StagePart::Narrowphase, detect),
-              kernel(StagePart::Force, load)},
+             {kernel(StagePart::Broadphase, carry), method_kernel<&Simulation::detect_range>(StagePart::Narrowphase, *this),
+              method_kernel<&Simulation::load_range>(StagePart::Force, *this)},
              &side);
 }
 
@@ -288,23 +286,25 @@ void Simulation::whole_step_pass(bool and_next_head) {
   world_.contacts.index_bodies(world_.bodies.size());
   if (world_.contacts.loads().size() != world_.contacts.size())
     throw std::logic_error("whole_step_pass: contact loads not sized with the records");
-  const auto detect = [&](std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); };
-  const auto load = [&](std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); };
-  const auto sum = [&](std::size_t begin, std::size_t end) { sum_range(begin, end); };
-  const auto correct = [&](std::size_t begin, std::size_t end) { integrator_->correct_range(world_, begin, end); };
-  const auto predict = [&](std::size_t begin, std::size_t end) { predict_range(begin, end); };
-  const auto pose = [&](std::size_t begin, std::size_t end) { pose_range(begin, end); };
   const unsigned segments = alone_ ? 1 : tasks_.workers();
-  const std::initializer_list<PassKernel> contacts{kernel(StagePart::Narrowphase, detect), kernel(StagePart::Force, load)};
+  const std::initializer_list<PassKernel> contacts{method_kernel<&Simulation::detect_range>(StagePart::Narrowphase, *this),
+                                                   method_kernel<&Simulation::load_range>(StagePart::Force, *this)};
+  const PassKernel sum = method_kernel<&Simulation::sum_range>(StagePart::Sum, *this);
+  const PassKernel correct = method_kernel<&Simulation::correct_range>(StagePart::Correct, *this);
   if (and_next_head)
     ordered_.run(tasks_, segments, world_.contacts, world_.bodies.size(), contacts,
-                 {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct), kernel(StagePart::Predict, predict),
-                  kernel(StagePart::Broadphase, pose)},
+                 {sum, correct, method_kernel<&Simulation::predict_range>(StagePart::Predict, *this),
+                  method_kernel<&Simulation::pose_range>(StagePart::Broadphase, *this)},
                  timers_);
   else
-    ordered_.run(tasks_, segments, world_.contacts, world_.bodies.size(), contacts,
-                 {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)}, timers_);
+    ordered_.run(tasks_, segments, world_.contacts, world_.bodies.size(), contacts, {sum, correct}, timers_);
 }
+
+void Simulation::detect_range(std::size_t begin, std::size_t end) { narrowphase_->detect_range(world_, begin, end); }
+
+void Simulation::load_range(std::size_t begin, std::size_t end) { force_->compute_range(world_, begin, end); }
+
+void Simulation::correct_range(std::size_t begin, std::size_t end) { integrator_->correct_range(world_, begin, end); }
 
 void Simulation::predict_range(std::size_t begin, std::size_t end) {
   integrator_->predict_range(world_, begin, end);
@@ -321,10 +321,9 @@ void Simulation::step(bool fuse_next) {
   // same worker while it is in cache. Usually the last step's final pass did this already.
   if (!head_done_) {
     posed_layout_ = world_.corners.prepare(world_);
-    const auto predict = [&](std::size_t begin, std::size_t end) { predict_range(begin, end); };
-    const auto pose = [&](std::size_t begin, std::size_t end) { pose_range(begin, end); };
     fused_pass(tasks_, timers_, clocks_, world_.bodies.size(), kBodyGrain,
-               {kernel(StagePart::Predict, predict), kernel(StagePart::Broadphase, pose)});
+               {method_kernel<&Simulation::predict_range>(StagePart::Predict, *this),
+                method_kernel<&Simulation::pose_range>(StagePart::Broadphase, *this)});
   }
   head_done_ = false;
   for (auto& b : boundaries_) b->update(world_);
@@ -359,23 +358,20 @@ void Simulation::sum_forces(bool and_correct, bool and_next_head) {
   timers_.lap(StagePart::Sum);
   const std::vector<ContactLoad>& loads = table.loads();
   if (loads.size() != table.size()) throw std::logic_error("sum_forces: contact loads not sized with the records");
-  const auto sum = [&](std::size_t begin, std::size_t end) { sum_range(begin, end); };
-  const auto correct = [&](std::size_t begin, std::size_t end) {
-    if (and_correct) integrator_->correct_range(world_, begin, end);
-  };
-  if (!and_next_head) {
+  const PassKernel sum = method_kernel<&Simulation::sum_range>(StagePart::Sum, *this);
+  const PassKernel correct = method_kernel<&Simulation::correct_range>(StagePart::Correct, *this);
+  if (!and_correct) {
+    fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain, {sum});
+  } else if (!and_next_head) {
+    fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain, {sum, correct});
+  } else {
+    // Each body of the block is summed, corrected and, the step being over for it, predicted
+    // and posed for the next one. Nothing of another body is read on the way: the sums read the
+    // contact loads, which the contact pass finished, and the kernels after them the body itself.
     fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
-               {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct)});
-    return;
+               {sum, correct, method_kernel<&Simulation::predict_range>(StagePart::Predict, *this),
+                method_kernel<&Simulation::pose_range>(StagePart::Broadphase, *this)});
   }
-  // Each body of the block is summed, corrected and, the step being over for it, predicted and
-  // posed for the next one. Nothing of another body is read on the way: the sums read the
-  // contact loads, which the contact pass finished, and the kernels after them the body itself.
-  const auto predict = [&](std::size_t begin, std::size_t end) { predict_range(begin, end); };
-  const auto pose = [&](std::size_t begin, std::size_t end) { pose_range(begin, end); };
-  fused_pass(tasks_, timers_, clocks_, b.size(), kBodyGrain,
-             {kernel(StagePart::Sum, sum), kernel(StagePart::Correct, correct), kernel(StagePart::Predict, predict),
-              kernel(StagePart::Broadphase, pose)});
 }
 
 void Simulation::sum_range(std::size_t begin, std::size_t end) {

@@ -154,6 +154,10 @@ class Simulation {
   void whole_step_pass(bool and_next_head);
   // Each body's force and torque: its contacts' loads in canonical order, and gravity.
   void sum_range(std::size_t begin, std::size_t end);
+  // The stages' ranged kernels, as the passes call them.
+  void detect_range(std::size_t begin, std::size_t end);
+  void load_range(std::size_t begin, std::size_t end);
+  void correct_range(std::size_t begin, std::size_t end);
   // One step; with `fuse_next`, its last pass also predicts and poses for the next one.
   void step(bool fuse_next);
   // Whether nothing looks at the bodies after step `step` (see fuse_steps).
