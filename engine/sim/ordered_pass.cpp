@@ -66,7 +66,6 @@ void OrderedPass::run(TaskSystem& tasks, unsigned segments, const ContactTable& 
     progress_[k].tail_done.store(tail == split[k + 1]);
   }
   clocks_.assign(segments, PassClock{});
-  deferred_.assign(segments, 0);
   finish_.assign(segments, 0.0);
   aborted_.store(false);
   const Job job{table, contact_kernels.begin(), contact_kernels.size(), body_kernels.begin(), body_kernels.size(),
@@ -75,7 +74,7 @@ void OrderedPass::run(TaskSystem& tasks, unsigned segments, const ContactTable& 
     for (std::size_t k = first; k < last; ++k) run_segment(job, k);
   });
 
-  for (std::uint64_t d : deferred_) deferred_total_ += d;
+  for (unsigned k = 0; k < segments; ++k) deferred_total_ += set_aside_[k].size();
   waits_total_ += waits_.exchange(0);
   std::array<StagePart, PassClock::kParts> parts{};
   std::size_t count = 0;
@@ -116,7 +115,6 @@ void OrderedPass::run_segment(const Job& job, std::size_t k) {
       else
         aside.emplace_back(b0, b1);
     }
-    deferred_[k] = aside.size();
     for (const auto& [b0, b1] : aside) {
       if (!ready(job.table, k, b0, b1)) {
         waiters_.fetch_add(1);

@@ -80,7 +80,6 @@ class OrderedPass {
   std::vector<PassClock> clocks_;  // one per segment; ticks[kWaitSlot]: time asleep
   std::vector<double> finish_;     // per segment: ticks from handing the pass out to its end
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> set_aside_;
-  std::vector<std::uint64_t> deferred_;  // per segment, this pass
   std::uint64_t deferred_total_ = 0, waits_total_ = 0;
   std::atomic<std::uint64_t> waits_{0};
   std::mutex mutex_;

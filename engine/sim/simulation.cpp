@@ -283,9 +283,7 @@ void Simulation::contact_pass(bool changed) {
 
 void Simulation::whole_step_pass(bool and_next_head) {
   // The pair set is the last step's: no history to carry, and the per-body index stands.
-  world_.contacts.index_bodies(world_.bodies.size());
-  if (world_.contacts.loads().size() != world_.contacts.size())
-    throw std::logic_error("whole_step_pass: contact loads not sized with the records");
+  check_sum_inputs();
   const unsigned segments = alone_ ? 1 : tasks_.workers();
   const std::initializer_list<PassKernel> contacts{method_kernel<&Simulation::detect_range>(StagePart::Narrowphase, *this),
                                                    method_kernel<&Simulation::load_range>(StagePart::Force, *this)};
@@ -352,12 +350,9 @@ void Simulation::step(bool fuse_next) {
 }
 
 void Simulation::sum_forces(bool and_correct, bool and_next_head) {
-  ParticleStore& b = world_.bodies;
-  ContactTable& table = world_.contacts;
-  table.index_bodies(b.size());  // built beside the contact pass already: a check here
+  const ParticleStore& b = world_.bodies;
+  check_sum_inputs();
   timers_.lap(StagePart::Sum);
-  const std::vector<ContactLoad>& loads = table.loads();
-  if (loads.size() != table.size()) throw std::logic_error("sum_forces: contact loads not sized with the records");
   const PassKernel sum = method_kernel<&Simulation::sum_range>(StagePart::Sum, *this);
   const PassKernel correct = method_kernel<&Simulation::correct_range>(StagePart::Correct, *this);
   if (!and_correct) {
@@ -372,6 +367,13 @@ void Simulation::sum_forces(bool and_correct, bool and_next_head) {
                {sum, correct, method_kernel<&Simulation::predict_range>(StagePart::Predict, *this),
                 method_kernel<&Simulation::pose_range>(StagePart::Broadphase, *this)});
   }
+}
+
+void Simulation::check_sum_inputs() {
+  ContactTable& table = world_.contacts;
+  table.index_bodies(world_.bodies.size());  // built beside the contact pass already: a check here
+  if (table.loads().size() != table.size())
+    throw std::logic_error("sum_forces: contact loads not sized with the records");
 }
 
 void Simulation::sum_range(std::size_t begin, std::size_t end) {

@@ -152,6 +152,9 @@ class Simulation {
   void contact_pass(bool changed);
   // A step's contact pass and sum pass as one (one_pass_per_step), for an unchanged pair set.
   void whole_step_pass(bool and_next_head);
+  // What every per-body sum reads: the per-body index of the current pair set (rebuilt if it
+  // is not), and one load per record; throws if the loads are not sized with the records.
+  void check_sum_inputs();
   // Each body's force and torque: its contacts' loads in canonical order, and gravity.
   void sum_range(std::size_t begin, std::size_t end);
   // The stages' ranged kernels, as the passes call them.
