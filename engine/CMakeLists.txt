@@ -3,6 +3,7 @@
 add_library(polydem_engine SHARED
   core/params.cpp
   core/particle_store.cpp
+  core/spatial_order.cpp
   core/registry.cpp
   core/stages.cpp
   core/contact_table.cpp

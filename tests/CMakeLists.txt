@@ -8,6 +8,7 @@ add_executable(polydem_tests
   core/test_shape_library.cpp
   core/test_shape_library_cgal.cpp
   core/test_contact_table.cpp
+  core/test_spatial_order.cpp
   core/test_state_stream.cpp
   core/test_world_state.cpp
   core/test_registry.cpp
@@ -17,6 +18,7 @@ add_executable(polydem_tests
   case/test_case_fingerprint.cpp
   case/test_case_reader_fuzz_findings.cpp
   sim/test_determinism.cpp
+  sim/test_sort_bodies.cpp
   sim/test_settle.cpp
   sim/test_blow_up.cpp
   sim/test_resume.cpp
@@ -61,7 +63,7 @@ add_dependencies(polydem_tests polydem polydem_center_of_mass polydem_center_of_
 # split by the same gtest filter, so every test is in exactly one of them.
 set(polydem_threaded_tests "*ThreadPool*:Determinism.*:HeptagonsInBox.*:PointSource.SameSeedSamePour:\
 BruteForce.FindsExactlyTheOverlappingBoxes:SweepAndPrune.*:CellList.*:Cli.RunWritesSummaryAndFinalCsv:\
-Cli.BenchPrintsItsJson:Cli.StepsSharedOrAloneEndInTheSameState")
+Cli.BenchPrintsItsJson:Cli.StepsSharedOrAloneEndInTheSameState:SortBodies.SortedRunsAreTheSameOnAnyThreadCount")
 # Sanitizers slow the engine down (ASan about 3x, TSan 5 to 15x), and the 1/2/4-thread runs are
 # the longest tests, so their limit grows with the build rather than failing as timeouts.
 if(POLYDEM_SANITIZE)

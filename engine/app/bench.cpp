@@ -36,7 +36,7 @@ namespace {
 
 constexpr const char* kBenchUsage =
     "usage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
-    " [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always]\n";
+    " [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always] [--sort N]\n";
 
 [[noreturn]] void bench_usage(const std::string& message) {
   std::cerr << "polydem bench: " << message << "\n" << kBenchUsage;
@@ -56,7 +56,9 @@ void bench_help() {
                "                                          that times it (packing.csv, outlines.csv, packing.case)\n"
                "  --from DIR   starts from the packing --save wrote (shape and N come from DIR/bench.txt)\n"
                "  --share-passes auto (default): steps run on one thread while that has been faster than\n"
-               "               sharing them; always: every step is shared (as in 'polydem run')\n";
+               "               sharing them; always: every step is shared (as in 'polydem run')\n"
+               "  --sort N     puts the bodies in spatial order every N steps (the case command 'sort every N');\n"
+               "               default 1000, as in 'polydem run'; 0: never\n";
 }
 
 long parse_count(const std::string& option, const std::string& value, long min, long max) {
@@ -151,6 +153,7 @@ int bench_command(int argc, char** argv) {
   std::string from;  // a packing --save wrote, timed again
   unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
   bool adaptive = true;  // --share-passes auto
+  std::string sort_line;  // --sort N: "sort every N\n"; none: the engine's default
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--help" || a == "-h") {
@@ -169,6 +172,7 @@ int bench_command(int argc, char** argv) {
     else if (a == "--repeat") repeat = parse_count(a, value(), 1, 1000);
     else if (a == "--save") save = value();
     else if (a == "--from") from = value();
+    else if (a == "--sort") sort_line = "sort every " + std::to_string(parse_count(a, value(), 0, 100000000)) + "\n";
     else if (a == "--share-passes") {
       const std::string v = value();
       const std::optional<bool> word = parse_share_passes(v);
@@ -201,13 +205,13 @@ int bench_command(int argc, char** argv) {
   ThreadPoolTaskSystem tasks(threads);
   Simulation sim(registry, tasks);
   sim.adaptive_sharing = adaptive;
-  CaseScript script = read_case_text(packing_case(shape, particles, corners, from), "bench", {}, registry);
+  CaseScript script = read_case_text(packing_case(shape, particles, corners, from) + sort_line, "bench", {}, registry);
   sim.execute(script, nullptr);
   // A loaded packing only needs its Gear derivatives back and the loading's transient gone.
   if (warmup < 0) warmup = !from.empty() ? 1000 : static_cast<long>(std::lround(0.5 / sim.world().dt));
   sim.run(warmup, warmup, nullptr);
   if (!save.empty()) {
-    save_packing(sim.world(), save, packing_case(shape, particles, corners, save) + "run " + std::to_string(steps) + "\n");
+    save_packing(sim.world(), save, packing_case(shape, particles, corners, save) + sort_line + "run " + std::to_string(steps) + "\n");
     write_file_atomically(save + "/bench.txt", [&](std::ostream& out) {
       out << "shape " << shape << "\nparticles " << particles << '\n';
     });
@@ -251,6 +255,7 @@ int bench_command(int argc, char** argv) {
       << ",\n  \"steps_in_one_pass\": " << sim.one_pass_steps()  // warm-up and timed steps together
       << ",\n  \"blocks_set_aside\": " << sim.ordered_pass().deferred_blocks()
       << ",\n  \"set_aside_waited\": " << sim.ordered_pass().waits()
+      << ",\n  \"sorts\": " << sim.sorts()  // warm-up and timed steps together
       << ",\n  \"from\": " << json_string(from)
       << ",\n  \"repeat\": " << repeat << ",\n  \"contacts\": " << contacts
       << ",\n  \"contacts_per_particle\": " << exact(static_cast<double>(contacts) / n)

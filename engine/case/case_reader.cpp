@@ -32,7 +32,7 @@ bool valid_variable_name(const std::string& name) {
 constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 const char* const kCommandList =
-    "variable, timestep, gravity, plugin, run, checkpoint, broadphase, narrowphase, force, integrator, source, "
+    "variable, timestep, gravity, plugin, run, checkpoint, sort, broadphase, narrowphase, force, integrator, source, "
     "boundary, probe, output";
 
 class Reader {
@@ -205,14 +205,13 @@ class Reader {
       return;
     }
     if (cmd == "checkpoint") {
-      expect_count(words, 3, "checkpoint every N (steps; 0: never)");
-      if (words[1].text != "every") fail(&words[1], "expected 'every'; usage: checkpoint every N (steps; 0: never)");
-      ParamSpec spec{"checkpoint", ParamType::Integer, std::nullopt, "steps", "", {}, 0.0, std::nullopt};
-      try {
-        script_.checkpoint_every = parse_integer(spec, words[2].text);
-      } catch (const ParamError& e) {
-        fail(&words[2], e.what());
-      }
+      script_.checkpoint_every = every_steps(words, "checkpoint every N (steps; 0: never)");
+      return;
+    }
+    if (cmd == "sort") {
+      Command c = make(CommandType::Sort, words[0]);
+      c.sort_every = every_steps(words, "sort every N (steps; 0: never; default 1000)");
+      script_.commands.push_back(std::move(c));
       return;
     }
     if (cmd == "plugin") {
@@ -232,6 +231,18 @@ class Reader {
     for (StageKind kind : kAllStageKinds)
       if (cmd == to_string(kind)) return read_stage(kind, words);
     fail(&words[0], "unknown command '" + cmd + "'; commands are " + kCommandList);
+  }
+
+  // The N of 'COMMAND every N', a step count (0 allowed).
+  long long every_steps(const std::vector<Word>& words, const std::string& usage) {
+    expect_count(words, 3, usage);
+    if (words[1].text != "every") fail(&words[1], "expected 'every'; usage: " + usage);
+    ParamSpec spec{words[0].text, ParamType::Integer, std::nullopt, "steps", "", {}, 0.0, std::nullopt};
+    try {
+      return parse_integer(spec, words[2].text);
+    } catch (const ParamError& e) {
+      fail(&words[2], e.what());
+    }
   }
 
   Command make(CommandType type, const Word& w) const {

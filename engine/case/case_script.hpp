@@ -13,7 +13,7 @@
 
 namespace polydem {
 
-enum class CommandType { Timestep, Gravity, Stage, Run };
+enum class CommandType { Timestep, Gravity, Sort, Stage, Run };
 
 struct Command {
   CommandType type = CommandType::Run;
@@ -21,6 +21,7 @@ struct Command {
   std::string text;            // the line's words after substitution, one blank apart
   double timestep = 0;         // Timestep
   Vec2 gravity{0, 0};          // Gravity
+  long long sort_every = 0;    // Sort: reorder the bodies in space every this many steps
   long long steps = 0;         // Run
   // Run ... until settled: stop early once the heap's mean kinetic energy per particle has
   // stayed below tolerance * m g d (its mass, gravity, diameter) for `hold` seconds.

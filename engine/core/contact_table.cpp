@@ -71,9 +71,30 @@ void ContactTable::update(const PairList& pairs) {
   if (stage(pairs)) carry_over(0, pairs.size());
 }
 
+namespace {
+
+// The same contact seen from the other body: i and j swap, so do their features and torques;
+// the normal (i to j), the spring (stretched by j's slip relative to i) and the force on j turn
+// round. The crossing edges name which polygon is which: they are dropped, only speed depends
+// on them.
+void turn_round(Contact& c, ContactLoad* load) {
+  std::swap(c.i, c.j);
+  std::swap(c.feature_i, c.feature_j);
+  c.crossing = CrossingEdges{};
+  c.normal = -c.normal;
+  c.tangential_spring = -c.tangential_spring;
+  if (load) {
+    load->force = -load->force;
+    std::swap(load->torque_i, load->torque_j);
+  }
+}
+
+}  // namespace
+
 void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
   std::size_t out = 0;
   const bool with_loads = loads_.size() == records_.size();
+  bool sorted = true;
   for (std::size_t k = 0; k < records_.size(); ++k) {
     const std::uint32_t i = old_to_new[records_[k].i], j = old_to_new[records_[k].j];
     if (i == ~0u || j == ~0u) continue;
@@ -81,9 +102,29 @@ void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
     records_[out].i = i;
     records_[out].j = j;
     if (with_loads) loads_[out] = loads_[k];
+    if (i > j) turn_round(records_[out], with_loads ? &loads_[out] : nullptr);
+    if (out > 0 && Pair{records_[out].i, records_[out].j} < Pair{records_[out - 1].i, records_[out - 1].j})
+      sorted = false;
     ++out;
   }
   records_.resize(out);
+  if (with_loads) loads_.resize(out);
+  if (!sorted) {
+    // Pairs are unique, so the key order is total and the result the same for any sort.
+    std::vector<std::uint32_t> by_key(out);
+    for (std::uint32_t k = 0; k < out; ++k) by_key[k] = k;
+    std::sort(by_key.begin(), by_key.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return Pair{records_[a].i, records_[a].j} < Pair{records_[b].i, records_[b].j};
+    });
+    spare_.resize(out);
+    for (std::size_t k = 0; k < out; ++k) spare_[k] = records_[by_key[k]];
+    records_.swap(spare_);
+    if (with_loads) {
+      std::vector<ContactLoad> loads(out);
+      for (std::size_t k = 0; k < out; ++k) loads[k] = loads_[by_key[k]];
+      loads_.swap(loads);
+    }
+  }
   structure_changed();
 }
 

@@ -70,8 +70,10 @@ class ContactTable {
   // order, one load per record.
   void replace(std::vector<Contact> records, std::vector<ContactLoad> loads);
 
-  // After bodies were removed: drops their records and renumbers the rest with the store's
-  // old -> new map (monotone, so the order stays canonical).
+  // After bodies were removed or reordered: drops the records of removed bodies (mapped to ~0u)
+  // and renumbers the rest with the store's old -> new map. A record whose bodies changed order
+  // is turned round (its i and j, features, normal, spring and load swap or change sign), and the
+  // records are sorted into canonical order again; a monotone map (removal) needs neither.
   void remap(const std::vector<std::uint32_t>& old_to_new);
 
   // Counts the changes of the pair set (stage, update, replace, remap), so that a caller can

@@ -1,6 +1,9 @@
 #include "particle_store.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <type_traits>
 
 #include "shape_library.hpp"
 
@@ -53,26 +56,28 @@ std::vector<std::uint32_t> ParticleStore::remove(const std::vector<char>& doomed
     if (!doomed[i]) map[i] = next++;
   for (std::size_t i = 0; i < size(); ++i)
     if (doomed[i] && !fixed(i)) --mobile_count_;
-  compact(position, doomed);
-  compact(velocity, doomed);
-  compact(force, doomed);
-  compact(angle, doomed);
-  compact(omega, doomed);
-  compact(torque, doomed);
-  compact(inv_mass, doomed);
-  compact(inv_inertia, doomed);
-  compact(mass, doomed);
-  compact(inertia, doomed);
-  compact(radius, doomed);
-  compact(shape, doomed);
-  compact(flags, doomed);
-  compact(position_derivatives, doomed);
-  compact(angle_derivatives, doomed);
-  compact(id, doomed);
-  compact(pour_time, doomed);
-  compact(size_class, doomed);
+  for_each_array([&](auto& v) { compact(v, doomed); });
   ++layout_version_;
-  ++removal_version_;
+  ++renumber_version_;
+  return map;
+}
+
+std::vector<std::uint32_t> ParticleStore::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<std::uint32_t> map(size(), kRemoved);
+  bool valid = order.size() == size();
+  for (std::size_t k = 0; valid && k < order.size(); ++k) {
+    valid = order[k] < size() && map[order[k]] == kRemoved;
+    if (valid) map[order[k]] = static_cast<std::uint32_t>(k);
+  }
+  if (!valid) throw std::invalid_argument("ParticleStore::permute: the order must name every body once");
+  for_each_array([&](auto& v) {
+    std::remove_reference_t<decltype(v)> moved;
+    moved.reserve(v.size());
+    for (std::uint32_t old : order) moved.push_back(v[old]);
+    v.swap(moved);
+  });
+  ++layout_version_;
+  ++renumber_version_;
   return map;
 }
 

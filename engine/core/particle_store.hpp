@@ -38,31 +38,34 @@ class ParticleStore {
   // Returns the old index -> new index map (kRemoved for removed bodies). Ids stay as they were.
   static constexpr std::uint32_t kRemoved = ~0u;
   std::vector<std::uint32_t> remove(const std::vector<char>& doomed);
+  // Puts the bodies in a new order: new body k is old body order[k] (a permutation of every
+  // index). Returns the old index -> new index map. Ids, and so every output, stay as they were.
+  std::vector<std::uint32_t> permute(const std::vector<std::uint32_t>& order);
 
   std::size_t size() const { return position.size(); }
   std::size_t mobile_count() const { return mobile_count_; }
   bool fixed(std::size_t i) const { return flags[i] & kFixed; }
   // Changes whenever bodies are added or removed, so caches laid out per body know to rebuild.
   std::uint64_t layout_version() const { return layout_version_; }
-  // Changes only when bodies are removed (indices shift); additions only append.
-  std::uint64_t removal_version() const { return removal_version_; }
+  // Changes when bodies are removed or reordered (indices shift); additions only append.
+  std::uint64_t renumber_version() const { return renumber_version_; }
 
   // The counters that are not per body, for checkpoints: a restored store must hand out the
   // same next ids and report the same versions as the one that was saved.
   struct Counters {
     std::uint64_t mobile_count = 0;
     std::int64_t next_mobile_id = 0, next_fixed_id = -1;
-    std::uint64_t layout_version = 0, removal_version = 0;
+    std::uint64_t layout_version = 0, renumber_version = 0;
   };
   Counters counters() const {
-    return {mobile_count_, next_mobile_id_, next_fixed_id_, layout_version_, removal_version_};
+    return {mobile_count_, next_mobile_id_, next_fixed_id_, layout_version_, renumber_version_};
   }
   void restore_counters(const Counters& c) {
     mobile_count_ = c.mobile_count;
     next_mobile_id_ = c.next_mobile_id;
     next_fixed_id_ = c.next_fixed_id;
     layout_version_ = c.layout_version;
-    removal_version_ = c.removal_version;
+    renumber_version_ = c.renumber_version;
   }
 
   // Hot state.
@@ -83,10 +86,18 @@ class ParticleStore {
   std::vector<std::uint8_t> size_class;
 
  private:
+  // Applies f to every per-body array, so that removing and reordering cannot miss one.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(position), f(velocity), f(force), f(angle), f(omega), f(torque), f(inv_mass), f(inv_inertia), f(mass),
+        f(inertia), f(radius), f(shape), f(flags), f(position_derivatives), f(angle_derivatives), f(id),
+        f(pour_time), f(size_class);
+  }
+
   std::size_t mobile_count_ = 0;
   std::int64_t next_mobile_id_ = 0;  // never reused, also after removals
   std::uint64_t layout_version_ = 0;
-  std::uint64_t removal_version_ = 0;
+  std::uint64_t renumber_version_ = 0;
   std::int64_t next_fixed_id_ = -1;
 };
 

@@ -27,11 +27,14 @@ struct World {
   const class ForceLaw* force_law = nullptr;
 
   // Removes bodies (particles that left the domain, say) from the store and the contact table.
-  // Stages that keep per-body state notice through ParticleStore::removal_version().
+  // Stages that keep per-body state notice through ParticleStore::renumber_version(), as they
+  // do after reorder_bodies.
   void remove_bodies(const std::vector<char>& doomed) {
     for (std::size_t i = 0; i < doomed.size(); ++i) removed_particles += doomed[i] && !bodies.fixed(i);
     contacts.remap(bodies.remove(doomed));
   }
+  // Puts the bodies in a new order (new body k is old body order[k]), records and all.
+  void reorder_bodies(const std::vector<std::uint32_t>& order) { contacts.remap(bodies.permute(order)); }
   std::size_t removed_particles = 0;  // mobile particles removed so far
 };
 

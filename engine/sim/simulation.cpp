@@ -1,5 +1,6 @@
 #include "simulation.hpp"
 
+#include "../core/spatial_order.hpp"
 #include "fused_pass.hpp"
 
 #include <array>
@@ -106,6 +107,7 @@ void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor)
       checked_bodies_ = 0;
       break;
     case CommandType::Gravity: world_.gravity = c.gravity; break;
+    case CommandType::Sort: sort_every_ = c.sort_every; break;
     case CommandType::Stage:
       try {
         add_stage(*c.plugin, std::move(c.stage));
@@ -313,6 +315,15 @@ void Simulation::pose_range(std::size_t begin, std::size_t end) {
   broadphase_->boxes_posed(world_, begin, end);
 }
 
+void Simulation::sort_bodies() {
+  // Serial and rare (every 1000 steps by default): a pass over every array of the store and the
+  // table, and the broadphase starts afresh (the renumbering tells it). The poses are made again
+  // below, as after a pour.
+  world_.reorder_bodies(spatial_order(world_.bodies));
+  ++sorts_;
+  timers_.lap(StagePart::Broadphase);
+}
+
 void Simulation::step(bool fuse_next) {
   timers_.start();
   // Predictor and poses (corners, boxes) in one pass: each body is moved and posed by the
@@ -324,6 +335,7 @@ void Simulation::step(bool fuse_next) {
                 method_kernel<&Simulation::pose_range>(StagePart::Broadphase, *this)});
   }
   head_done_ = false;
+  if (sort_every_ > 0 && world_.step % sort_every_ == 0) sort_bodies();
   for (auto& b : boundaries_) b->update(world_);
   for (auto& s : sources_) s->insert(world_);
   check_timestep();

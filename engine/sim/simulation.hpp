@@ -132,6 +132,8 @@ class Simulation {
   // predicted and posed for the next step) while in cache, and the threads are woken and
   // awaited once a step (sim/ordered_pass.hpp). Never changes a result; off only to test that.
   bool one_pass_per_step = true;
+  // How many times the bodies were put in spatial order (`sort every N`, core/spatial_order.hpp).
+  long long sorts() const { return sorts_; }
   // How many steps ran in one pass.
   long long one_pass_steps() const { return one_pass_steps_; }
   const OrderedPass& ordered_pass() const { return ordered_; }
@@ -172,6 +174,8 @@ class Simulation {
   // boxes) the broadphase is told of.
   void predict_range(std::size_t begin, std::size_t end);
   void pose_range(std::size_t begin, std::size_t end);
+  // Puts the bodies in spatial order, at the start of every sort_every_-th step.
+  void sort_bodies();
   void check_state() const;
   void check_overlaps() const;
   void check_domain() const;
@@ -186,6 +190,10 @@ class Simulation {
   long long steps_run_ = 0;
   long long fused_steps_ = 0;
   long long one_pass_steps_ = 0;
+  // `sort every N`: like LAMMPS's atom sorting, on by default, every 1000 steps. 64000 discs
+  // stored in random order ran at 0.62 of the speed they reach sorted (README, Benchmarks).
+  long long sort_every_ = 1000;
+  long long sorts_ = 0;
   OrderedPass ordered_;
   bool alone_ = false;  // this step runs on the caller alone (adaptive sharing)
 

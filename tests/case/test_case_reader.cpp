@@ -54,6 +54,18 @@ class CaseReader : public ::testing::Test {
 
 // --- errors ------------------------------------------------------------------------------------
 
+TEST_F(CaseReader, SortTakesEveryAndAStepCount) {
+  const CaseScript ok = read("timestep 1e-5\nsort every 250\nrun 10\nsort every 0\n");
+  ASSERT_EQ(ok.commands.size(), 4u);
+  EXPECT_EQ(ok.commands[1].type, CommandType::Sort);
+  EXPECT_EQ(ok.commands[1].sort_every, 250);
+  EXPECT_EQ(ok.commands[3].sort_every, 0);
+  expect_error("sort 1000", 1, 1, "sort", {"sort every N"});
+  expect_error("sort each 1000", 1, 6, "each", {"expected 'every'", "sort every N"});
+  expect_error("sort every -5", 1, 12, "-5", {"sort"});
+  expect_error("sort every often", 1, 12, "often", {"sort"});
+}
+
 TEST_F(CaseReader, UnknownCommandListsCommands) {
   const CaseError e = expect_error("timestep 1e-5\n  frobnicate 3\n", 2, 3, "frobnicate",
                                    {"unknown command 'frobnicate'", "variable, timestep, gravity, plugin, run",

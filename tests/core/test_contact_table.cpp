@@ -146,6 +146,67 @@ TEST(ContactTable, IndexBodiesAfterShrinking) {
   EXPECT_EQ(t.body_begin(2)->sign, +1);
 }
 
+// A reorder of the bodies (ParticleStore::permute's map): every record keeps its history as
+// seen from its new first body, the records are in canonical order again, and each body's
+// contacts are listed under its new index.
+TEST(ContactTable, RemapWithAPermutationTurnsRecordsRound) {
+  ContactTable t;
+  t.update(pairs({{0, 1}, {0, 3}, {1, 2}, {2, 3}}));
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    Contact& c = t.records()[k];
+    stamp(c, 1 + c.i * 10 + c.j);
+    c.feature_j = static_cast<std::int8_t>(2 + c.j);
+    c.normal = Vec2(0.6, 0.8);
+    c.point = Vec2(c.i, c.j);
+    c.distance = -0.01 * (1 + c.j);
+    c.crossing = CrossingEdges{1, 2, 3, 4};
+    t.loads()[k] = ContactLoad{Vec2(1 + k, -2.0), 10.0 + k, 20.0 + k};
+  }
+  const std::vector<Contact> before = t.records();
+  const std::vector<ContactLoad> loads_before = t.loads();
+  // Old body 0 becomes 3, 1 becomes 0, 2 stays, 3 becomes 1.
+  const std::vector<std::uint32_t> old_to_new{3, 0, 2, 1};
+  t.remap(old_to_new);
+  expect_pairs(t, pairs({{0, 2}, {0, 3}, {1, 2}, {1, 3}}));
+  // Each new record against the old one it came from.
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const Contact& c = t.records()[k];
+    const ContactLoad& l = t.loads()[k];
+    std::size_t from = before.size();
+    for (std::size_t o = 0; o < before.size(); ++o)
+      if (std::minmax(old_to_new[before[o].i], old_to_new[before[o].j]) == std::minmax(c.i, c.j)) from = o;
+    ASSERT_LT(from, before.size());
+    const Contact& o = before[from];
+    const bool turned = old_to_new[o.i] > old_to_new[o.j];
+    EXPECT_EQ(c.point, o.point);
+    EXPECT_EQ(c.distance, o.distance);
+    EXPECT_EQ(c.old_area, o.old_area);
+    EXPECT_EQ(c.touching, o.touching);
+    if (turned) {
+      EXPECT_EQ(c.feature_i, o.feature_j);
+      EXPECT_EQ(c.feature_j, o.feature_i);
+      EXPECT_EQ(c.normal, -o.normal);
+      EXPECT_EQ(c.tangential_spring, -o.tangential_spring);
+      EXPECT_EQ(c.crossing.a_in, CrossingEdges::kUnknown);
+      EXPECT_EQ(l.force, -loads_before[from].force);
+      EXPECT_EQ(l.torque_i, loads_before[from].torque_j);
+      EXPECT_EQ(l.torque_j, loads_before[from].torque_i);
+    } else {
+      EXPECT_EQ(c.feature_i, o.feature_i);
+      EXPECT_EQ(c.normal, o.normal);
+      EXPECT_EQ(c.tangential_spring, o.tangential_spring);
+      EXPECT_EQ(c.crossing.b_out, 4);
+      EXPECT_EQ(l.force, loads_before[from].force);
+      EXPECT_EQ(l.torque_i, loads_before[from].torque_i);
+    }
+  }
+  // (0,1) -> (3,0) and (0,3) -> (3,1) turned round; (1,2) -> (0,2) and (2,3) -> (2,1): one each.
+  t.index_bodies(4);
+  EXPECT_EQ(t.body_end(0) - t.body_begin(0), 2);
+  EXPECT_EQ(t.body_end(3) - t.body_begin(3), 2);
+  EXPECT_EQ(t.records_from(1), 2u);
+}
+
 // Many random updates against a std::map model: same pairs in the same order, same history,
 // and a per-body index that matches a brute-force scan.
 TEST(ContactTable, RandomUpdatesMatchAMapModel) {

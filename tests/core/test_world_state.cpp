@@ -81,7 +81,7 @@ TEST(WorldState, EveryBodyArrayAndCounterRoundTrips) {
   EXPECT_TRUE(same_bytes(a.size_class, b.size_class));
   EXPECT_EQ(b.mobile_count(), 5u);
   EXPECT_EQ(b.layout_version(), a.layout_version());
-  EXPECT_EQ(b.removal_version(), a.removal_version());
+  EXPECT_EQ(b.renumber_version(), a.renumber_version());
   // Ids are never reused: the restored store goes on from 6 and -2 as the original does.
   World& rw = r;
   World copy = sample_world();

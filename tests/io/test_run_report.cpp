@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -47,8 +48,10 @@ run 37
     std::vector<double> v;
     while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
     ASSERT_EQ(v.size(), 7u);
-    const std::size_t i = static_cast<std::size_t>(v[0]);  // ids are store order here
-    EXPECT_EQ(b.id[i], static_cast<std::int64_t>(rows));
+    // Rows in id order; the store's order is spatial (sorted at step 0).
+    EXPECT_EQ(v[0], static_cast<double>(rows));
+    const std::size_t i = static_cast<std::size_t>(std::find(b.id.begin(), b.id.end(), rows) - b.id.begin());
+    ASSERT_LT(i, b.size());
     EXPECT_EQ(v[1], b.position[i].x());
     EXPECT_EQ(v[2], b.position[i].y());
     EXPECT_EQ(v[4], b.velocity[i].x());

@@ -8,7 +8,10 @@
 namespace polydem {
 namespace {
 
-const char* const kHeap = R"(timestep 5e-5
+// The time step is below the force law's stable estimate (4.07e-5 s for the lightest particle):
+// at 5e-5 s one realization of this pour (reached by sorting the bodies at other steps) kept a
+// particle rocking on the floor, its stiff contact pumping energy, and never settled.
+const char* const kHeap = R"(timestep 4e-5
 gravity 0 -9.81
 boundary box xlo -0.5 xhi 0.5 ylo 0 yhi 1 side_walls no
 boundary drain below -0.1
@@ -20,7 +23,7 @@ run 400000 until settled tolerance 1e-5 hold 0.1
 TEST(Settle, APouredHeapStopsEarlyOnceAtRest) {
   auto run = test::run_case(kHeap);
   const Simulation& sim = *run->sim;
-  ASSERT_TRUE(sim.settled_time().has_value()) << "no settle in 20 s of simulated time";
+  ASSERT_TRUE(sim.settled_time().has_value()) << "no settle in 16 s of simulated time";
   EXPECT_LT(sim.steps_run(), 400000);
   EXPECT_GT(*sim.settled_time(), 1.2) << "cannot settle before the last particle is poured (1.18 s at the earliest)";
   EXPECT_LT(sim.heap_agitation(), 1e-5);

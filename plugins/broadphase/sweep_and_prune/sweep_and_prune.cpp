@@ -115,8 +115,8 @@ Broadphase::Found SweepAndPrune::current_pairs(const World& world, TaskSystem& t
   // Whether boxes_posed saw every body since the last call (the engine's step), and what it saw.
   const bool all_checked = checked_.exchange(0, std::memory_order_relaxed) == world.bodies.size();
   const bool box_left = box_left_.exchange(false, std::memory_order_relaxed);
-  if (removal_version_ != world.bodies.removal_version() || world.bodies.size() < bodies_) {
-    removal_version_ = world.bodies.removal_version();
+  if (renumber_version_ != world.bodies.renumber_version() || world.bodies.size() < bodies_) {
+    renumber_version_ = world.bodies.renumber_version();
     grow_boxes(world);
     rebuild(world);
     return {&candidates_, true};

@@ -52,7 +52,7 @@ class SweepAndPrune final : public Broadphase {
   std::vector<Bound> bounds_[2];
   PairList touched_[2], candidates_, merged_;
   std::size_t bodies_ = 0;
-  std::uint64_t removal_version_ = ~0ull;
+  std::uint64_t renumber_version_ = ~0ull;
   // Since the last current_pairs: bodies boxes_posed has checked, and whether a box had left.
   std::atomic<std::size_t> checked_{0};
   std::atomic<bool> box_left_{false};

@@ -18,6 +18,7 @@
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
+#include "io/run_report.hpp"
 
 namespace polydem {
 namespace {
@@ -67,8 +68,8 @@ void write_particles_vtp(const World& w, const std::string& path) {
   auto pour = named_array("pour_time", 1), area = named_array("area", 1);
   vtkNew<vtkUnsignedCharArray> size_class;
   size_class->SetName("size_class");
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    if (b.fixed(i)) continue;
+  // Cells in id order, the same in every frame whatever order the store keeps (`sort every`).
+  for (std::size_t i : mobile_in_id_order(b)) {
     const Shape& s = w.shapes[b.shape[i]];
     const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
     const int corners = s.kind == ShapeKind::Disc ? kDiscSides : static_cast<int>(s.vertices.size());

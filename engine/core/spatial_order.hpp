@@ -1,0 +1,22 @@
+#pragma once
+// A cache-friendly order of the bodies: fixed bodies first, in the order they have, then the
+// mobile ones strip by strip. The strips are one particle wide and run along the long side of
+// the particles' extent (rows in a heap or a wide packing), so a particle's neighbours are the
+// ones just before and after it in the store and those about one row's length away: every
+// kernel walks the store in a few steady streams that the caches hold and the prefetchers
+// follow. Measured on 64000 discs in a 955 x 67 box: a Z-order curve ran 19% slower than rows
+// (it keeps neighbours as close on average, but jumps at its quadrant boundaries), columns 3-5%
+// slower. Walls first keep their contacts' records at the front of the table, where the
+// one-pass step wants them (see ordered_pass.hpp). Ties keep the bodies' present order: the
+// order is a function of positions and present order alone, the same for any thread count.
+#include <cstdint>
+#include <vector>
+
+#include "particle_store.hpp"
+
+namespace polydem {
+
+// new body k is old body result[k]
+std::vector<std::uint32_t> spatial_order(const ParticleStore& bodies);
+
+}  // namespace polydem

@@ -1,0 +1,105 @@
+// `sort every N`: putting the bodies in spatial order changes where they are stored, never how
+// they move. The reference is the same run unsorted: one step after a sort, with contact history
+// (springs, old areas, closest features) carried through the renumbering, every body moves as
+// in the unsorted run up to the rounding of sums taken in another order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "io/run_report.hpp"
+#include "support/case_run.hpp"
+
+namespace polydem {
+namespace {
+
+// Discs in a box with friction, and heptagons poured onto a bed (overlap areas, Gear).
+const char* const kDiscs = R"(
+timestep 5e-5
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.3 ylo 0 yhi 0.5
+source fill_region xlo 0 xhi 0.3 ylo 0 yhi 0.3 count 900 radii 0.003,0.0045 fractions 0.6,0.4 seed 11
+force hooke kn 1e6 restitution 0.4 friction 0.5
+)";
+const char* const kHeptagons = R"(
+timestep 2e-5
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.1 ylo 0 yhi 0.2
+source fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 40 radii 0.004,0.006 fractions 0.5,0.5 shape regular corners 7 seed 5
+source point_source x 0.05 y 0.15 spread 0.004 rate 800 count 24 radii 0.004,0.006 shape regular corners 7 seed 6
+broadphase sweep_and_prune skin 5e-4
+narrowphase closest_feature
+force overlap_area modulus 1e7 damping 0.3 friction 0.5
+integrator gear order 3
+)";
+
+// The default stages, a heap poured from a point, a drain removing what falls off the floor.
+const char* const kPouredHeap = R"(
+timestep 5e-5
+gravity 0 -9.81
+boundary box xlo -0.5 xhi 0.5 ylo 0 yhi 1 side_walls no
+boundary drain below -0.1
+source point_source x 0 y 0.15 spread 0.005 rate 50 count 60 radii 0.005,0.007 shape roundish seed 1
+force overlap_area modulus 1e7 damping 0.3 friction 0.5
+)";
+
+struct Motion {
+  Vec2 velocity;
+  double omega;
+};
+
+std::map<std::int64_t, Motion> motion_by_id(const ParticleStore& b) {
+  std::map<std::int64_t, Motion> m;
+  for (std::size_t i = 0; i < b.size(); ++i) m[b.id[i]] = {b.velocity[i], b.omega[i]};
+  return m;
+}
+
+TEST(SortBodies, OneStepAfterASortMovesEveryBodyAsUnsorted) {
+  for (const std::string base : {kDiscs, kHeptagons, kPouredHeap}) {
+    const std::string steps = base == kDiscs ? "1500" : base == kHeptagons ? "12000" : "60000";
+    // Unsorted up to here, then one step with or without a sort at its start.
+    const auto run = [&](const char* sort_last) {
+      return test::run_case(base + "sort every 0\nrun " + steps + "\n" + sort_last + "\nrun 1\n");
+    };
+    auto plain = run("sort every 0");
+    auto sorted = run("sort every 1");
+    EXPECT_EQ(plain->sim->sorts(), 0);
+    EXPECT_EQ(sorted->sim->sorts(), 1);
+    const ParticleStore& a = plain->world().bodies;
+    const ParticleStore& b = sorted->world().bodies;
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t moved = 0, springs = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) moved += a.id[i] != b.id[i];
+    for (const Contact& c : sorted->world().contacts.records()) springs += c.touching && c.tangential_spring.norm() > 0;
+    EXPECT_GT(moved, a.size() / 2) << "the sort must have moved most bodies";
+    EXPECT_GT(springs, 20u) << steps << " steps: the test needs contacts with history";
+    // What one step's contact forces change in a velocity, for scale.
+    double change = 0;
+    const std::map<std::int64_t, Motion> ma = motion_by_id(a), mb = motion_by_id(b);
+    double worst = 0;
+    for (const auto& [id, m] : ma) {
+      const Motion& n = mb.at(id);
+      worst = std::max({worst, (m.velocity - n.velocity).norm(), std::abs(m.omega - n.omega) * 0.005});
+      change = std::max(change, m.velocity.norm());
+    }
+    EXPECT_LT(worst, 1e-12 * std::max(1.0, change)) << steps << " steps: the sort changed the motion by " << worst;
+    EXPECT_EQ(state_hash(plain->world().bodies) == state_hash(sorted->world().bodies), worst == 0);
+  }
+}
+
+// Sorted every few steps through a whole pour: the same bits on 1 and 3 threads.
+TEST(SortBodies, SortedRunsAreTheSameOnAnyThreadCount) {
+  const std::string text = std::string(kHeptagons) + "sort every 7\nrun 12000\n";
+  auto one = test::run_case(text, 1);
+  auto three = test::run_case(text, 3);
+  EXPECT_EQ(one->sim->sorts(), (12000 + 6) / 7);
+  std::size_t touching = 0;
+  for (const Contact& c : one->world().contacts.records()) touching += c.touching;
+  EXPECT_GT(touching, 25u) << "the pour must have piled up";
+  EXPECT_EQ(state_hash(one->world().bodies), state_hash(three->world().bodies));
+  EXPECT_EQ(one->world().bodies.id, three->world().bodies.id);
+}
+
+}  // namespace
+}  // namespace polydem
