@@ -78,10 +78,14 @@ Shape make_polygon(std::vector<Vec2> corners, Vec2* centroid_out) {
   return s;
 }
 
-std::uint32_t ShapeLibrary::add(Shape shape) {
+std::uint64_t ShapeLibrary::key_of(const Shape& shape) {
   std::uint64_t key;
   std::memcpy(&key, &shape.radius, sizeof key);
-  key ^= (static_cast<std::uint64_t>(shape.vertices.size()) << 56) ^ static_cast<std::uint64_t>(shape.kind);
+  return key ^ (static_cast<std::uint64_t>(shape.vertices.size()) << 56) ^ static_cast<std::uint64_t>(shape.kind);
+}
+
+std::uint32_t ShapeLibrary::add(Shape shape) {
+  const std::uint64_t key = key_of(shape);
   auto [first, last] = index_.equal_range(key);
   for (auto it = first; it != last; ++it) {
     const Shape& s = shapes_[it->second];
@@ -91,6 +95,24 @@ std::uint32_t ShapeLibrary::add(Shape shape) {
   const auto index = static_cast<std::uint32_t>(shapes_.size() - 1);
   index_.emplace(key, index);
   return index;
+}
+
+std::vector<std::uint32_t> ShapeLibrary::reorder(const std::vector<std::uint32_t>& order) {
+  constexpr std::uint32_t kUnset = ~0u;
+  std::vector<std::uint32_t> map(shapes_.size(), kUnset);
+  bool valid = order.size() == shapes_.size();
+  for (std::size_t k = 0; valid && k < order.size(); ++k) {
+    valid = order[k] < shapes_.size() && map[order[k]] == kUnset;
+    if (valid) map[order[k]] = static_cast<std::uint32_t>(k);
+  }
+  if (!valid) throw std::invalid_argument("ShapeLibrary::reorder: the order must name every shape once");
+  std::vector<Shape> copies;
+  copies.reserve(shapes_.size());
+  for (std::uint32_t old : order) copies.push_back(shapes_[old]);  // a copy: fresh corner arrays, in order
+  shapes_.swap(copies);
+  index_.clear();
+  for (std::uint32_t k = 0; k < shapes_.size(); ++k) index_.emplace(key_of(shapes_[k]), k);
+  return map;
 }
 
 }  // namespace polydem

@@ -44,10 +44,17 @@ class ShapeLibrary {
   // Found through a hash of the size and corner count, so adding N distinct shapes (roundish
   // polygons are each their own) stays O(N).
   std::uint32_t add(Shape shape);
+  // Puts the shapes in a new order (new shape k is old shape order[k], every index once), each
+  // copied afresh so that their corners lie in memory in that order too. Returns the old index
+  // -> new index map; whoever holds indices must renumber them.
+  std::vector<std::uint32_t> reorder(const std::vector<std::uint32_t>& order);
   const Shape& operator[](std::uint32_t index) const { return shapes_[index]; }
   std::size_t size() const { return shapes_.size(); }
 
  private:
+  // What add() looks a shape up by: its size, corner count and kind.
+  static std::uint64_t key_of(const Shape& shape);
+
   std::vector<Shape> shapes_;
   std::unordered_multimap<std::uint64_t, std::uint32_t> index_;
 };

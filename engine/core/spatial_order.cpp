@@ -45,4 +45,18 @@ std::vector<std::uint32_t> spatial_order(const ParticleStore& b) {
   return order;
 }
 
+void sort_spatially(World& world) {
+  world.reorder_bodies(spatial_order(world.bodies));
+  std::vector<std::uint32_t>& uses = world.bodies.shape;
+  std::vector<std::uint32_t> order;
+  order.reserve(world.shapes.size());
+  std::vector<char> listed(world.shapes.size(), 0);
+  for (std::uint32_t s : uses)
+    if (!listed[s]) listed[s] = 1, order.push_back(s);
+  for (std::uint32_t s = 0; s < world.shapes.size(); ++s)
+    if (!listed[s]) order.push_back(s);  // shapes no body uses now keep their turn, at the end
+  const std::vector<std::uint32_t> map = world.shapes.reorder(order);
+  for (std::uint32_t& s : uses) s = map[s];
+}
+
 }  // namespace polydem

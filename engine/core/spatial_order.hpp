@@ -13,10 +13,16 @@
 #include <vector>
 
 #include "particle_store.hpp"
+#include "world.hpp"
 
 namespace polydem {
 
 // new body k is old body result[k]
 std::vector<std::uint32_t> spatial_order(const ParticleStore& bodies);
+
+// Puts the world's bodies in spatial_order, and its shapes in the order the bodies first use
+// them: a polygon's corners are read beside its body, and a pour from a file or a source that
+// gives each particle its own shape (roundish polygons) stores them in arrival order.
+void sort_spatially(World& world);
 
 }  // namespace polydem

@@ -319,7 +319,7 @@ void Simulation::sort_bodies() {
   // Serial and rare (every 1000 steps by default): a pass over every array of the store and the
   // table, and the broadphase starts afresh (the renumbering tells it). The poses are made again
   // below, as after a pour.
-  world_.reorder_bodies(spatial_order(world_.bodies));
+  sort_spatially(world_);
   ++sorts_;
   timers_.lap(StagePart::Broadphase);
 }

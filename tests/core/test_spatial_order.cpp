@@ -86,6 +86,37 @@ TEST(SpatialOrder, NeighboursEndUpNearInTheStore) {
   EXPECT_LT(after, 31);  // (1 + 60) / 2
 }
 
+// Each particle its own polygon, stored in arrival order: after the sort the shapes follow the
+// bodies, every body keeps its own outline, and the library still finds a shape it holds.
+TEST(SpatialOrder, ShapesFollowTheBodies) {
+  World w;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::uint32_t spare = w.shapes.add(make_disc(0.02));  // first in, used by no body
+  std::vector<Shape> outline;  // by id
+  for (int k = 0; k < 200; ++k) {
+    NewBody p;
+    const double r = 0.004 + 0.002 * u(rng);
+    p.shape = w.shapes.add(make_polygon({{r, 0}, {0, r}, {-r, -0.5 * r * u(rng)}}));
+    p.position = Vec2(u(rng), 0.3 * u(rng));
+    outline.push_back(w.shapes[p.shape]);
+    w.bodies.add(p, w.shapes, 0);
+  }
+  ASSERT_EQ(spare, 0u);
+  sort_spatially(w);
+  const ParticleStore& b = w.bodies;
+  EXPECT_TRUE(b.id[0] != 0 || b.id[1] != 1) << "the sort must have moved bodies";
+  for (std::uint32_t i = 0; i < b.size(); ++i) {
+    EXPECT_EQ(b.shape[i], i) << "shapes in the order of first use";
+    EXPECT_EQ(w.shapes[b.shape[i]].vertices, outline[static_cast<std::size_t>(b.id[i])].vertices);
+  }
+  ASSERT_EQ(w.shapes.size(), 201u);
+  EXPECT_EQ(w.shapes[200].radius, 0.02) << "the unused shape goes last";
+  EXPECT_EQ(w.shapes.add(outline[5]), b.shape[static_cast<std::size_t>(std::find(b.id.begin(), b.id.end(), 5) - b.id.begin())]);
+  EXPECT_EQ(w.shapes.add(make_disc(0.02)), 200u);
+  EXPECT_THROW(w.shapes.reorder({0, 0}), std::invalid_argument);
+}
+
 TEST(ParticleStore, PermuteMovesEveryArrayWithItsBody) {
   World w;
   for (int k = 0; k < 5; ++k) {
