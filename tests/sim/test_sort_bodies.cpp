@@ -7,9 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
+#include "support/shell.hpp"
 
 namespace polydem {
 namespace {
@@ -85,6 +89,52 @@ TEST(SortBodies, OneStepAfterASortMovesEveryBodyAsUnsorted) {
     }
     EXPECT_LT(worst, 1e-12 * std::max(1.0, change)) << steps << " steps: the sort changed the motion by " << worst;
     EXPECT_EQ(state_hash(plain->world().bodies) == state_hash(sorted->world().bodies), worst == 0);
+  }
+}
+
+// What a user reads does not show the storage order: the same rows, in id order, with i the
+// lower id of each contact, whether the last step sorted or not.
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(test::slurp(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cut(line);
+    for (std::string cell; std::getline(cut, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(SortBodies, OutputsListParticlesAndContactsInIdOrder) {
+  const auto run = [&](const char* sort_last, const std::string& dir) {
+    auto r = test::run_case(std::string(kDiscs) + "output particles_csv\noutput contacts_csv\nsort every 0\nrun 1500\n" +
+                                sort_last + "\nrun 1\n",
+                            1, dir);
+    r->sim->finish();  // the outputs write their files
+    return r;
+  };
+  const std::string plain_dir = test::temp_dir("unsorted_out"), sorted_dir = test::temp_dir("sorted_out");
+  run("sort every 0", plain_dir);
+  auto sorted = run("sort every 1", sorted_dir);
+  ASSERT_EQ(sorted->sim->sorts(), 1);
+  for (const char* file : {"/particles.csv", "/contacts.csv"}) {
+    const auto a = csv_rows(plain_dir + file), b = csv_rows(sorted_dir + file);
+    ASSERT_EQ(a.size(), b.size()) << file;
+    ASSERT_GT(a.size(), 100u) << file;
+    EXPECT_EQ(a[0], b[0]) << file;
+    for (std::size_t r = 1; r < a.size(); ++r) {
+      ASSERT_EQ(a[r].size(), b[r].size());
+      EXPECT_EQ(a[r][0], b[r][0]) << file << " row " << r;
+      if (std::string(file) == "/contacts.csv") {
+        EXPECT_EQ(a[r][1], b[r][1]) << file << " row " << r;
+        EXPECT_LT(std::stoll(a[r][0]), std::stoll(a[r][1])) << file << " row " << r;
+        // The force on j: the same up to the order of the sums that made it.
+        for (std::size_t col : {8u, 9u})
+          EXPECT_NEAR(std::stod(a[r][col]), std::stod(b[r][col]), 1e-12) << file << " row " << r;
+      }
+    }
   }
 }
 
