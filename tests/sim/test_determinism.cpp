@@ -6,21 +6,13 @@
 
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
+#include "support/sample_cases.hpp"
 #include "support/shell.hpp"
 
 namespace polydem {
 namespace {
 
-// Enough discs that every parallel loop is cut into several blocks (bodies and contacts: 128 per
-// block, pairs: 64 rows), colliding and settling with friction in a box.
-const char* const kCase = R"(
-timestep 5e-5
-gravity 0 -9.81
-boundary box xlo 0 xhi 0.3 ylo 0 yhi 0.5
-source fill_region xlo 0 xhi 0.3 ylo 0 yhi 0.3 count 900 radii 0.003,0.0045 fractions 0.6,0.4 seed 11
-force hooke kn 1e6 restitution 0.4 friction 0.5
-run 2500
-)";
+const std::string kCase = test::kDiscBox + "run 2500\n";
 
 TEST(Determinism, SameStateHashForOneTwoAndFourThreads) {
   std::uint64_t reference = 0;
@@ -29,6 +21,7 @@ TEST(Determinism, SameStateHashForOneTwoAndFourThreads) {
     std::size_t touching = 0;
     for (const Contact& c : run->world().contacts.records()) touching += c.touching;
     ASSERT_GT(touching, 300u) << "the case must have many contacts to mean anything";
+    EXPECT_EQ(run->sim->sorts(), 3) << "sorted at steps 0, 1000 and 2000 (sort every 1000, the default)";
     const std::uint64_t h = state_hash(run->world().bodies);
     if (threads == 1) reference = h;
     else EXPECT_EQ(h, reference) << threads << " threads";
@@ -52,22 +45,10 @@ TEST(Determinism, StepsRunAloneOrSharedGiveTheSameState) {
 // the observers, whose frames fall between unfused steps. Polygons poured into a box exercise
 // the Gear corrector, the sweep told of poses, the source inserting between steps (which
 // re-poses the new layout) and a thermo output every 37 steps.
-const char* const kPolygonPour = R"(
-timestep 2e-5
-gravity 0 -9.81
-boundary box xlo 0 xhi 0.1 ylo 0 yhi 0.2
-source fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 40 radii 0.004,0.006 fractions 0.5,0.5 shape regular corners 7 seed 5
-source point_source x 0.05 y 0.15 spread 0.004 rate 800 count 24 radii 0.004,0.006 shape regular corners 7 seed 6
-broadphase sweep_and_prune skin 5e-4
-narrowphase closest_feature
-force overlap_area modulus 1e7 damping 0.3 friction 0.5
-integrator gear order 3
-output thermo every 37
-run 3000
-)";
+const std::string kPolygonPour = test::kHeptagonPour + "output thermo every 37\nrun 3000\n";
 
 TEST(Determinism, StepsFusedOrPassByPassGiveTheSameState) {
-  for (const char* text : {kCase, kPolygonPour}) {
+  for (const std::string& text : {kCase, kPolygonPour}) {
     const std::string plain_dir = test::temp_dir("unfused");
     auto plain = test::prepare_case(text, 1, plain_dir);
     plain->sim->fuse_steps = false;
@@ -100,7 +81,7 @@ TEST(Determinism, StepsFusedOrPassByPassGiveTheSameState) {
 // of the 904 discs and walls: a block may need records of two earlier segments), with the steps
 // fused and not.
 TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
-  for (const char* text : {kCase, kPolygonPour}) {
+  for (const std::string& text : {kCase, kPolygonPour}) {
     const std::string plain_dir = test::temp_dir("two_passes");
     auto plain = test::prepare_case(text, 1, plain_dir);
     plain->sim->one_pass_per_step = false;

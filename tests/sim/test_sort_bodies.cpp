@@ -13,33 +13,18 @@
 
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
+#include "support/sample_cases.hpp"
 #include "support/shell.hpp"
 
 namespace polydem {
 namespace {
 
 // Discs in a box with friction, and heptagons poured onto a bed (overlap areas, Gear).
-const char* const kDiscs = R"(
-timestep 5e-5
-gravity 0 -9.81
-boundary box xlo 0 xhi 0.3 ylo 0 yhi 0.5
-source fill_region xlo 0 xhi 0.3 ylo 0 yhi 0.3 count 900 radii 0.003,0.0045 fractions 0.6,0.4 seed 11
-force hooke kn 1e6 restitution 0.4 friction 0.5
-)";
-const char* const kHeptagons = R"(
-timestep 2e-5
-gravity 0 -9.81
-boundary box xlo 0 xhi 0.1 ylo 0 yhi 0.2
-source fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 40 radii 0.004,0.006 fractions 0.5,0.5 shape regular corners 7 seed 5
-source point_source x 0.05 y 0.15 spread 0.004 rate 800 count 24 radii 0.004,0.006 shape regular corners 7 seed 6
-broadphase sweep_and_prune skin 5e-4
-narrowphase closest_feature
-force overlap_area modulus 1e7 damping 0.3 friction 0.5
-integrator gear order 3
-)";
+const std::string& kDiscs = test::kDiscBox;
+const std::string& kHeptagons = test::kHeptagonPour;
 
 // The default stages, a heap poured from a point, a drain removing what falls off the floor.
-const char* const kPouredHeap = R"(
+const std::string kPouredHeap = R"(
 timestep 5e-5
 gravity 0 -9.81
 boundary box xlo -0.5 xhi 0.5 ylo 0 yhi 1 side_walls no
@@ -60,7 +45,7 @@ std::map<std::int64_t, Motion> motion_by_id(const ParticleStore& b) {
 }
 
 TEST(SortBodies, OneStepAfterASortMovesEveryBodyAsUnsorted) {
-  for (const std::string base : {kDiscs, kHeptagons, kPouredHeap}) {
+  for (const std::string& base : {kDiscs, kHeptagons, kPouredHeap}) {
     const std::string steps = base == kDiscs ? "1500" : base == kHeptagons ? "12000" : "60000";
     // Unsorted up to here, then one step with or without a sort at its start.
     const auto run = [&](const char* sort_last) {
@@ -109,7 +94,7 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
 
 TEST(SortBodies, OutputsListParticlesAndContactsInIdOrder) {
   const auto run = [&](const char* sort_last, const std::string& dir) {
-    auto r = test::run_case(std::string(kDiscs) + "output particles_csv\noutput contacts_csv\nsort every 0\nrun 1500\n" +
+    auto r = test::run_case(kDiscs + "output particles_csv\noutput contacts_csv\nsort every 0\nrun 1500\n" +
                                 sort_last + "\nrun 1\n",
                             1, dir);
     r->sim->finish();  // the outputs write their files
@@ -140,7 +125,7 @@ TEST(SortBodies, OutputsListParticlesAndContactsInIdOrder) {
 
 // Sorted every few steps through a whole pour: the same bits on 1 and 3 threads.
 TEST(SortBodies, SortedRunsAreTheSameOnAnyThreadCount) {
-  const std::string text = std::string(kHeptagons) + "sort every 7\nrun 12000\n";
+  const std::string text = kHeptagons + "sort every 7\nrun 12000\n";
   auto one = test::run_case(text, 1);
   auto three = test::run_case(text, 3);
   EXPECT_EQ(one->sim->sorts(), (12000 + 6) / 7);
