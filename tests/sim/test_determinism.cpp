@@ -79,9 +79,13 @@ TEST(Determinism, StepsFusedOrPassByPassGiveTheSameState) {
 // correcting, and sets aside the blocks whose contacts an earlier segment holds. Same kernels,
 // same order per body: the same bits as two passes a step, on 1, 2 and 3 threads (3 segments
 // of the 904 discs and walls: a block may need records of two earlier segments), with the steps
-// fused and not.
+// fused and not. Unsorted: the discs are stored in the random order they were placed in, so a
+// block's contacts lie anywhere in earlier segments and blocks are set aside on every run. In
+// rows (`sort every`), they lie in the earlier segment's last row, which it measures first: on
+// some runs no block had to wait.
 TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
-  for (const std::string& text : {kCase, kPolygonPour}) {
+  const std::string unsorted_pour = test::kHeptagonPour + "sort every 0\noutput thermo every 37\nrun 3000\n";
+  for (const std::string& text : {test::kDiscBox + "sort every 0\nrun 2500\n", unsorted_pour}) {
     const std::string plain_dir = test::temp_dir("two_passes");
     auto plain = test::prepare_case(text, 1, plain_dir);
     plain->sim->one_pass_per_step = false;
@@ -104,7 +108,7 @@ TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
       }
       EXPECT_EQ(state_hash(one->world().bodies), state_hash(plain->world().bodies)) << what;
       EXPECT_EQ(one->world().contacts.size(), plain->world().contacts.size()) << what;
-      if (text == kPolygonPour) {
+      if (text == unsorted_pour) {
         EXPECT_EQ(test::slurp(plain_dir + "/thermo.csv"), test::slurp(dir + "/thermo.csv")) << what;
       }
     }
