@@ -1,10 +1,9 @@
 #include "particle_store.hpp"
 
-#include <algorithm>
 #include <limits>
-#include <stdexcept>
 #include <type_traits>
 
+#include "permutation.hpp"
 #include "shape_library.hpp"
 
 namespace polydem {
@@ -63,13 +62,7 @@ std::vector<std::uint32_t> ParticleStore::remove(const std::vector<char>& doomed
 }
 
 std::vector<std::uint32_t> ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  std::vector<std::uint32_t> map(size(), kRemoved);
-  bool valid = order.size() == size();
-  for (std::size_t k = 0; valid && k < order.size(); ++k) {
-    valid = order[k] < size() && map[order[k]] == kRemoved;
-    if (valid) map[order[k]] = static_cast<std::uint32_t>(k);
-  }
-  if (!valid) throw std::invalid_argument("ParticleStore::permute: the order must name every body once");
+  const std::vector<std::uint32_t> map = inverse_permutation(order, size(), "ParticleStore::permute");
   for_each_array([&](auto& v) {
     std::remove_reference_t<decltype(v)> moved;
     moved.reserve(v.size());

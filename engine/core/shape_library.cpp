@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "permutation.hpp"
+
 namespace polydem {
 
 Shape make_disc(double radius) {
@@ -98,14 +100,7 @@ std::uint32_t ShapeLibrary::add(Shape shape) {
 }
 
 std::vector<std::uint32_t> ShapeLibrary::reorder(const std::vector<std::uint32_t>& order) {
-  constexpr std::uint32_t kUnset = ~0u;
-  std::vector<std::uint32_t> map(shapes_.size(), kUnset);
-  bool valid = order.size() == shapes_.size();
-  for (std::size_t k = 0; valid && k < order.size(); ++k) {
-    valid = order[k] < shapes_.size() && map[order[k]] == kUnset;
-    if (valid) map[order[k]] = static_cast<std::uint32_t>(k);
-  }
-  if (!valid) throw std::invalid_argument("ShapeLibrary::reorder: the order must name every shape once");
+  const std::vector<std::uint32_t> map = inverse_permutation(order, shapes_.size(), "ShapeLibrary::reorder");
   std::vector<Shape> copies;
   copies.reserve(shapes_.size());
   for (std::uint32_t old : order) copies.push_back(shapes_[old]);  // a copy: fresh corner arrays, in order

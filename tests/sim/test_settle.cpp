@@ -4,21 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "support/case_run.hpp"
+#include "support/sample_cases.hpp"
 
 namespace polydem {
 namespace {
 
-// The time step is below the force law's stable estimate (4.07e-5 s for the lightest particle):
-// at 5e-5 s one realization of this pour (reached by sorting the bodies at other steps) kept a
-// particle rocking on the floor, its stiff contact pumping energy, and never settled.
-const char* const kHeap = R"(timestep 4e-5
-gravity 0 -9.81
-boundary box xlo -0.5 xhi 0.5 ylo 0 yhi 1 side_walls no
-boundary drain below -0.1
-source point_source x 0 y 0.15 spread 0.005 rate 50 count 60 radii 0.005,0.007 shape roundish seed 1
-force overlap_area modulus 1e7 damping 0.3 friction 0.5
-run 400000 until settled tolerance 1e-5 hold 0.1
-)";
+const std::string kHeap = test::kPointPourHeap + "run 400000 until settled tolerance 1e-5 hold 0.1\n";
 
 TEST(Settle, APouredHeapStopsEarlyOnceAtRest) {
   auto run = test::run_case(kHeap);

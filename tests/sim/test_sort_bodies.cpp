@@ -24,14 +24,7 @@ const std::string& kDiscs = test::kDiscBox;
 const std::string& kHeptagons = test::kHeptagonPour;
 
 // The default stages, a heap poured from a point, a drain removing what falls off the floor.
-const std::string kPouredHeap = R"(
-timestep 5e-5
-gravity 0 -9.81
-boundary box xlo -0.5 xhi 0.5 ylo 0 yhi 1 side_walls no
-boundary drain below -0.1
-source point_source x 0 y 0.15 spread 0.005 rate 50 count 60 radii 0.005,0.007 shape roundish seed 1
-force overlap_area modulus 1e7 damping 0.3 friction 0.5
-)";
+const std::string& kPouredHeap = test::kPointPourHeap;
 
 struct Motion {
   Vec2 velocity;

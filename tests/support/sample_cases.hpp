@@ -28,4 +28,17 @@ force overlap_area modulus 1e7 damping 0.3 friction 0.5
 integrator gear order 3
 )";
 
+// A small heap poured from a point onto a floor with open sides, a drain below, with the default
+// broadphase, narrowphase and integrator (brute_force, exhaustive, velocity_verlet). The time step is below the force law's stable
+// estimate (4.07e-5 s for the lightest particle): at 5e-5 s one realization of this pour (reached
+// by sorting the bodies at other steps) kept a particle rocking on the floor, its stiff contact
+// pumping energy, and never settled.
+inline const std::string kPointPourHeap = R"(timestep 4e-5
+gravity 0 -9.81
+boundary box xlo -0.5 xhi 0.5 ylo 0 yhi 1 side_walls no
+boundary drain below -0.1
+source point_source x 0 y 0.15 spread 0.005 rate 50 count 60 radii 0.005,0.007 shape roundish seed 1
+force overlap_area modulus 1e7 damping 0.3 friction 0.5
+)";
+
 }  // namespace polydem::test
