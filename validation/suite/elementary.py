@@ -3,6 +3,8 @@
   drop     a disc released at rest; the height of its first rebound, for two dampings
   head_on  a disc hits a smaller one at rest; both exit velocities
   roll     a disc set sliding without spin; the slip time v0/(3 mu g) and the final speed 2 v0/3
+           (roll_wide: the same in a domain 12 m wide and 1.2 m tall, which every code must bin
+           before its first particle exists: LIGGGHTS once refused such a domain)
   slope    a disc released on a slope below and above tan(theta) = 3 mu: rolling, a = 2/3 g sin,
            or sliding, a = g (sin - mu cos)
 
@@ -47,6 +49,7 @@ def cases():
         return [("slip_time", first_zero_crossing(p["t"], u), t_slip),
                 ("final_speed", mean_over(p["t"], p["vx"], p["t"][-1] - 0.05), v_final)]
     out.append(("roll", "roll.case", {"v0": 1.0}, 100, roll))
+    out.append(("roll_wide", "roll.case", {"v0": 1.0, "xhi": 12, "yhi": 1.2}, 100, roll))
 
     for degrees in (10, 50):
         theta = math.radians(degrees)

@@ -220,7 +220,11 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
       f"{_g(-zh)} {_g(zh)} units box")
     a("create_box 2 box")  # type 1: particles, type 2: a particle being created
     a(f"neighbor {_g(skin)} bin")
-    a("neigh_modify delay 0 every 1 check yes")
+    # The bin size LIGGGHTS picks once there are particles (half the neighbour cutoff, a diameter
+    # plus the skin), given from the start: before the first insertion its cutoff is the skin
+    # alone, and a wide domain (64 000 discs in rows) then needs more bins than it allows ("Cannot
+    # use neighbor bins - box size << cutoff").
+    a(f"neigh_modify delay 0 every 1 check yes binsize {_g(0.5 * (2.0 * rmax + skin))}")
     a("thermo_modify lost ignore norm no")
     a("thermo 100000000")
 
