@@ -38,16 +38,16 @@ void PosedCorners::update(const World& world, TaskSystem& tasks) {
 void PosedCorners::update_range(const World& world, std::size_t begin, std::size_t end) {
   const ParticleStore& b = world.bodies;
   for (std::size_t i = begin; i < end; ++i) {
-    const Shape& shape = world.shapes[b.shape[i]];
     const Vec2& x = b.position[i];
-    if (shape.vertices.empty()) {
+    if (!polygon(i)) {  // a disc: its radius is the body's, no need to fetch its Shape
       motion_[i] = std::numeric_limits<double>::infinity();
-      const Vec2 r(shape.radius, shape.radius);
+      const Vec2 r(b.radius[i], b.radius[i]);
       boxes_[i] = {x - r, x + r};
       continue;
     }
+    const Shape& shape = world.shapes[b.shape[i]];
     motion_[i] = fresh_ ? std::numeric_limits<double>::infinity()
-                        : (x - last_position_[i]).norm() + shape.radius * std::abs(b.angle[i] - last_angle_[i]);
+                        : (x - last_position_[i]).norm() + b.radius[i] * std::abs(b.angle[i] - last_angle_[i]);
     last_position_[i] = x;
     last_angle_[i] = b.angle[i];
     double s, c;

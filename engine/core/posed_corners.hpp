@@ -22,6 +22,10 @@ class PosedCorners {
   void update_range(const World& world, std::size_t begin, std::size_t end);
   const Vec2* of(std::size_t body) const { return corners_.data() + offset_[body]; }
   int count(std::size_t body) const { return static_cast<int>(offset_[body + 1] - offset_[body]); }
+  // Whether the body is a polygon (a disc has no corners), from the offsets the kernels read
+  // anyway: the pair loops need not fetch both bodies' Shape, a line of its own for every
+  // roundish polygon, only to learn its kind.
+  bool polygon(std::size_t body) const { return offset_[body + 1] != offset_[body]; }
   // One box per body, in store order: tight around the corners of a polygon (so a long floor
   // slab does not get a box as tall as it is wide).
   const std::vector<Box>& boxes() const { return boxes_; }

@@ -45,7 +45,8 @@ void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end)
       continue;
     }
     const std::uint32_t i = c.i, j = c.j;
-    if (!handles(world.shapes[b.shape[i]].kind, world.shapes[b.shape[j]].kind))
+    const auto kind = [&](std::uint32_t body) { return world.corners.polygon(body) ? ShapeKind::Polygon : ShapeKind::Disc; };
+    if (!handles(kind(i), kind(j)))
       throw std::runtime_error("force hooke models disc contacts (disc-disc, disc-polygon); polygon pairs "
                                "overlap by area: use force overlap_area");
     const Vec2& n = c.normal;

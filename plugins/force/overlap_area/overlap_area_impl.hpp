@@ -67,9 +67,9 @@ inline constexpr bool kWarmStarted<&clip_overlap> = true;
 template <OverlapPolygonFn Clip>
 OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges& crossing) {
   const ParticleStore& b = w.bodies;
-  const Shape& si = w.shapes[b.shape[c.i]];
-  const Shape& sj = w.shapes[b.shape[c.j]];
-  if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
+  // Kinds from the poses and radii from the store, as the narrowphase does (no Shape fetched).
+  const bool polygon_i = w.corners.polygon(c.i), polygon_j = w.corners.polygon(c.j);
+  if (polygon_i && polygon_j) {
     const PolygonView pi{w.corners.of(c.i), w.corners.count(c.i)}, pj{w.corners.of(c.j), w.corners.count(c.j)};
     const Vec2 fallback = b.position[c.j] - b.position[c.i];
     if constexpr (kWarmStarted<Clip>) {
@@ -80,9 +80,9 @@ OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges&
       return overlap_geometry(overlap, fallback);
     }
   }
-  if (si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc)
-    return disc_disc_overlap(si.radius, sj.radius, (b.position[c.j] - b.position[c.i]).norm(), c);
-  return disc_face_overlap(si.kind == ShapeKind::Disc ? si.radius : sj.radius, -c.distance, c);
+  if (!polygon_i && !polygon_j)
+    return disc_disc_overlap(b.radius[c.i], b.radius[c.j], (b.position[c.j] - b.position[c.i]).norm(), c);
+  return disc_face_overlap(!polygon_i ? b.radius[c.i] : b.radius[c.j], -c.distance, c);
 }
 
 }  // namespace overlap_area_detail

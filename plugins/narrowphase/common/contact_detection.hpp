@@ -16,9 +16,10 @@ namespace polydem {
 // by far more than a step's motion, so most steps measure only the pairs that touch or nearly
 // do. The margin, a billionth of the radii, is many orders above the rounding of posed corners
 // and many below any gap that matters, so the verdict is the one measuring would give.
-inline bool still_apart(const World& world, Contact& c, const Shape& si, const Shape& sj) {
+inline bool still_apart(const World& world, Contact& c) {
   if (c.touching || !(c.distance > 0)) return false;
-  const double moved = world.corners.motion(c.i) + world.corners.motion(c.j) + 1e-9 * (si.radius + sj.radius);
+  const std::vector<double>& radius = world.bodies.radius;
+  const double moved = world.corners.motion(c.i) + world.corners.motion(c.j) + 1e-9 * (radius[c.i] + radius[c.j]);
   if (!(c.distance > moved)) return false;
   c.distance -= moved;
   return true;
@@ -38,16 +39,18 @@ void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPa
   std::vector<Contact>& records = world.contacts.records();
   const ParticleStore& b = world.bodies;
   const bool pass_on = pass_on_touching && world.force_law && world.force_law->confirms_polygon_overlap();
+  const PosedCorners& posed = world.corners;
   for (std::size_t k = begin; k < end; ++k) {
     Contact& c = records[k];
-    const Shape& si = world.shapes[b.shape[c.i]];
-    const Shape& sj = world.shapes[b.shape[c.j]];
-    if (si.kind == ShapeKind::Polygon && sj.kind == ShapeKind::Polygon) {
+    // The kinds from the poses, the radii from the store (the shapes' own, copied): a Shape is
+    // fetched only for a disc-polygon pair, which needs the polygon's outline.
+    const bool polygon_i = posed.polygon(c.i), polygon_j = posed.polygon(c.j);
+    if (polygon_i && polygon_j) {
       if (pass_on && c.touching) {
         c.distance = 0;
         continue;
       }
-      if (bound_gaps && still_apart(world, c, si, sj)) continue;
+      if (bound_gaps && still_apart(world, c)) continue;
       const PolygonView pi{world.corners.of(c.i), world.corners.count(c.i)};
       const PolygonView pj{world.corners.of(c.j), world.corners.count(c.j)};
       const PolygonDistance d = polygon_pair(pi, pj, c);
@@ -63,12 +66,12 @@ void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPa
       continue;
     }
     ContactGeometry g;
-    if (si.kind == ShapeKind::Disc && sj.kind == ShapeKind::Disc) {
-      g = disc_disc(b.position[c.i], si.radius, b.position[c.j], sj.radius);
-    } else if (si.kind == ShapeKind::Disc) {
-      g = disc_polygon(b.position[c.i], si.radius, sj, b.position[c.j], b.angle[c.j]);
+    if (!polygon_i && !polygon_j) {
+      g = disc_disc(b.position[c.i], b.radius[c.i], b.position[c.j], b.radius[c.j]);
+    } else if (!polygon_i) {
+      g = disc_polygon(b.position[c.i], b.radius[c.i], world.shapes[b.shape[c.j]], b.position[c.j], b.angle[c.j]);
     } else {
-      g = disc_polygon(b.position[c.j], sj.radius, si, b.position[c.i], b.angle[c.i]);
+      g = disc_polygon(b.position[c.j], b.radius[c.j], world.shapes[b.shape[c.i]], b.position[c.i], b.angle[c.i]);
       g.normal = -g.normal;  // from i to j
     }
     c.distance = g.distance;
