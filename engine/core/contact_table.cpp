@@ -74,15 +74,14 @@ void ContactTable::update(const PairList& pairs) {
 namespace {
 
 // The same contact seen from the other body: i and j swap, so do their features and torques;
-// the normal (i to j), the spring (stretched by j's slip relative to i) and the force on j turn
-// round. The crossing edges name which polygon is which: they are dropped, only speed depends
-// on them.
+// the normal (i to j) and the force on j turn round. The spring (j's slip relative to i, along
+// perp(normal)) keeps its value: the slip and the tangent both turn round. The crossing edges
+// name which polygon is which: they are dropped, only speed depends on them.
 void turn_round(Contact& c, ContactLoad* load) {
   std::swap(c.i, c.j);
   std::swap(c.feature_i, c.feature_j);
   c.crossing = CrossingEdges{};
   c.normal = -c.normal;
-  c.tangential_spring = -c.tangential_spring;
   if (load) {
     load->force = -load->force;
     std::swap(load->torque_i, load->torque_j);

@@ -36,8 +36,9 @@ struct Contact {
   // Written by the narrowphase.
   Vec2 normal{0, 0};    // unit, pointing from body i to body j
   Vec2 point{0, 0};     // where the contact force acts
-  // History, kept while the pair stays a candidate.
-  Vec2 tangential_spring{0, 0};
+  // History, kept while the pair stays a candidate: the tangential spring's stretch along the
+  // tangent perp(normal) (force/common/tangential_spring.hpp).
+  double tangential_spring = 0;
   // Written by the narrowphase.
   double distance = 0;  // surface gap; negative when the bodies overlap (separated polygon
                         // pairs: closest_feature may hold a lower bound, see contact_detection.hpp)
@@ -72,7 +73,7 @@ class ContactTable {
 
   // After bodies were removed or reordered: drops the records of removed bodies (mapped to ~0u)
   // and renumbers the rest with the store's old -> new map. A record whose bodies changed order
-  // is turned round (its i and j, features, normal, spring and load swap or change sign), and the
+  // is turned round (its i and j, features, normal and load swap or change sign), and the
   // records are sorted into canonical order again; a monotone map (removal) needs neither.
   void remap(const std::vector<std::uint32_t>& old_to_new);
 

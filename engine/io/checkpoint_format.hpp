@@ -17,7 +17,8 @@
 namespace polydem {
 
 inline constexpr char kCheckpointMagic[8] = {'P', 'D', 'E', 'M', 'C', 'K', 'P', 'T'};
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+// 2: a contact's tangential spring is one number (its stretch along the tangent), not a vector.
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 inline constexpr std::size_t kCheckpointHeaderBytes = 32;
 
 std::uint64_t payload_checksum(const std::string& payload);

@@ -20,14 +20,14 @@ PairList pairs(std::initializer_list<std::pair<std::uint32_t, std::uint32_t>> li
 
 // Marks a record with history a fresh one cannot have.
 void stamp(Contact& c, double v) {
-  c.tangential_spring = Vec2(v, -v);
+  c.tangential_spring = v;
   c.old_area = 10 * v;
   c.feature_i = static_cast<std::int32_t>(v);
   c.touching = true;
 }
 
 void expect_fresh(const Contact& c) {
-  EXPECT_EQ(c.tangential_spring, Vec2(0, 0)) << c.i << "," << c.j;
+  EXPECT_EQ(c.tangential_spring, 0) << c.i << "," << c.j;
   EXPECT_EQ(c.old_area, 0) << c.i << "," << c.j;
   EXPECT_EQ(c.feature_i, -1);
   EXPECT_EQ(c.feature_j, -1);
@@ -61,10 +61,10 @@ TEST(ContactTable, KeepsHistoryOfPairsThatRemain) {
   t.update(next);
   expect_pairs(t, next);
   const auto& r = t.records();
-  EXPECT_EQ(r[0].tangential_spring, Vec2(2, -2));  // (0,1): 1 + 0 + 1
+  EXPECT_EQ(r[0].tangential_spring, 2);  // (0,1): 1 + 0 + 1
   EXPECT_EQ(r[0].old_area, 20);
   EXPECT_EQ(r[0].feature_i, 2);
-  EXPECT_EQ(r[2].tangential_spring, Vec2(13, -13));  // (1,2): 1 + 10 + 2
+  EXPECT_EQ(r[2].tangential_spring, 13);  // (1,2): 1 + 10 + 2
   EXPECT_EQ(r[2].old_area, 130);
   expect_fresh(r[1]);
   expect_fresh(r[3]);
@@ -90,7 +90,7 @@ TEST(ContactTable, SamePairsKeepEverything) {
   t.update(p);
   expect_pairs(t, p);
   for (const Contact& c : t.records()) {
-    EXPECT_EQ(c.tangential_spring, Vec2(double(c.j), -double(c.j)));
+    EXPECT_EQ(c.tangential_spring, double(c.j));
     EXPECT_EQ(c.old_area, 10.0 * c.j);
   }
 }
@@ -186,7 +186,8 @@ TEST(ContactTable, RemapWithAPermutationTurnsRecordsRound) {
       EXPECT_EQ(c.feature_i, o.feature_j);
       EXPECT_EQ(c.feature_j, o.feature_i);
       EXPECT_EQ(c.normal, -o.normal);
-      EXPECT_EQ(c.tangential_spring, -o.tangential_spring);
+      // The spring as a vector, its stretch along perp(normal), turns round with the normal.
+      EXPECT_EQ(c.tangential_spring * perp(c.normal), -(o.tangential_spring * perp(o.normal)));
       EXPECT_EQ(c.crossing.a_in, CrossingEdges::kUnknown);
       EXPECT_EQ(l.force, -loads_before[from].force);
       EXPECT_EQ(l.torque_i, loads_before[from].torque_j);
@@ -214,7 +215,7 @@ TEST(ContactTable, RandomUpdatesMatchAMapModel) {
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> unit(0, 1);
   struct History {
-    Vec2 spring;
+    double spring;
     double area;
   };
   std::map<std::pair<std::uint32_t, std::uint32_t>, History> model;
@@ -236,7 +237,7 @@ TEST(ContactTable, RandomUpdatesMatchAMapModel) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, History> updated;
     for (const Pair& p : next) {
       auto it = model.find({p.i, p.j});
-      updated[{p.i, p.j}] = it != model.end() ? it->second : History{Vec2(0, 0), 0.0};
+      updated[{p.i, p.j}] = it != model.end() ? it->second : History{0.0, 0.0};
     }
     model.swap(updated);
     t.update(next);
@@ -256,7 +257,7 @@ TEST(ContactTable, RandomUpdatesMatchAMapModel) {
     for (auto& [key, h] : model) {
       Contact& c = t.records()[k++];
       if (unit(rng) < 0.5) {
-        h = {Vec2(next_stamp, -next_stamp), 2 * next_stamp};
+        h = {next_stamp, 2 * next_stamp};
         c.tangential_spring = h.spring;
         c.old_area = h.area;
         next_stamp += 1;

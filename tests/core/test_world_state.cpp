@@ -45,7 +45,7 @@ World sample_world() {
     c.point = Vec2(c.i, c.j);
     c.feature_i = 3;
     c.feature_j = static_cast<std::int32_t>(c.j);
-    c.tangential_spring = Vec2(1e-6, -2e-6);
+    c.tangential_spring = -2e-6;
     c.old_area = 1.0 / 7;
     w.contacts.loads()[k] = {Vec2(2.0, 3.0 + static_cast<double>(k)), -1, 1.0 / 9};
   }

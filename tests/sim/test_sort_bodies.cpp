@@ -53,7 +53,7 @@ TEST(SortBodies, OneStepAfterASortMovesEveryBodyAsUnsorted) {
     ASSERT_EQ(a.size(), b.size());
     std::size_t moved = 0, springs = 0;
     for (std::size_t i = 0; i < a.size(); ++i) moved += a.id[i] != b.id[i];
-    for (const Contact& c : sorted->world().contacts.records()) springs += c.touching && c.tangential_spring.norm() > 0;
+    for (const Contact& c : sorted->world().contacts.records()) springs += c.touching && c.tangential_spring != 0;
     EXPECT_GT(moved, a.size() / 2) << "the sort must have moved most bodies";
     EXPECT_GT(springs, 20u) << steps << " steps: the test needs contacts with history";
     // What one step's contact forces change in a velocity, for scale.

@@ -41,7 +41,7 @@ void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end)
     Contact& c = records[k];
     if (!c.touching) {
       loads[k] = ContactLoad{};
-      if (update_history) c.tangential_spring = Vec2(0, 0);  // the contact broke
+      if (update_history) c.tangential_spring = 0;  // the contact broke
       continue;
     }
     const std::uint32_t i = c.i, j = c.j;
@@ -60,11 +60,11 @@ void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end)
                                       : 2 * p_.damping_ratio * std::sqrt(p_.kn * reduced_mass);
     const double fn = std::max(0.0, p_.kn * overlap - cn * vn);
 
-    const Vec2 vt = v_rel - vn * n;
+    const Vec2 t = contact_tangent(n);
     const double ct = p_.tangential_damping ? cn : 0.0;
-    const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, p_.kt, ct, p_.friction * fn,
-                                            update_history);
-    const Vec2 f = fn * n + ft;  // on j
+    const double ft =
+        tangential_spring_force(c.tangential_spring, v_rel.dot(t), dt, p_.kt, ct, p_.friction * fn, update_history);
+    const Vec2 f = fn * n + ft * t;  // on j
     loads[k] = ContactLoad{f, -cross(ri, f), cross(rj, f)};
   }
 }
@@ -86,7 +86,7 @@ double HookeForce::stored_energy(const World& world) const {
   double e = 0;
   for (const Contact& c : world.contacts.records()) {
     if (!c.touching) continue;
-    e += 0.5 * p_.kn * c.distance * c.distance + 0.5 * p_.kt * c.tangential_spring.squaredNorm();
+    e += 0.5 * p_.kn * c.distance * c.distance + 0.5 * p_.kt * c.tangential_spring * c.tangential_spring;
   }
   return e;
 }

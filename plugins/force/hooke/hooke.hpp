@@ -4,7 +4,7 @@
 // (and LAMMPS gran/hooke/history, YADE's Cundall-Strack FrictPhys):
 //
 //   F_n = max(0, kn * delta - c_n * v_n)            delta = overlap, v_n = separation speed
-//   xi  += v_t * dt                                  tangential spring, kept in the tangent line
+//   xi  += v_t * dt                                  tangential spring: a stretch along the tangent
 //   F_t = -kt * xi - c_t * v_t,  |F_t| <= mu * F_n   on slip the spring is cut back to the cap
 //
 // The damping c_n is either `damping` (gamma_n, 1/s) times the pair's reduced mass, as in

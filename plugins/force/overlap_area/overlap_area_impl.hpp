@@ -104,7 +104,7 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
       c.touching = false;  // touching boundaries, or a pair passed on unmeasured that came apart
       loads[k] = ContactLoad{};
       if (update) {  // the contact broke: its history goes
-        c.tangential_spring = Vec2(0, 0);
+        c.tangential_spring = 0;
         c.old_area = 0;
       }
       continue;
@@ -120,11 +120,11 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
     const double fn = std::max(0.0, elastic + damping);
     const Vec2& n = g.normal;
     const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
-    const Vec2 vt = v_rel - v_rel.dot(n) * n;
+    const Vec2 t = contact_tangent(n);
     const double ct = tangential_damping * root_m_e;  // gamma sqrt(m_eff kt), kt = 2/7 E
-    const Vec2 ft = tangential_spring_force(c.tangential_spring, n, vt, dt, kt, ct, p_.friction * fn, update);
+    const double ft = tangential_spring_force(c.tangential_spring, v_rel.dot(t), dt, kt, ct, p_.friction * fn, update);
     if (update) c.old_area = g.area;
-    const Vec2 f = fn * n + ft;  // on j
+    const Vec2 f = fn * n + ft * t;  // on j
     c.point = g.centroid;
     c.normal = n;
     loads[k] = ContactLoad{f, -cross(ri, f), cross(rj, f)};
@@ -149,7 +149,7 @@ double OverlapAreaForce<Clip>::stored_energy(const World& world) const {
     const Vec2 ri = g.centroid - world.bodies.position[c.i], rj = g.centroid - world.bodies.position[c.j];
     const double inv_lc =
         overlap_area_detail::inverse_characteristic_length(ri, rj, world.bodies.radius[c.i], world.bodies.radius[c.j]);
-    e += 0.5 * (p_.modulus * g.area * inv_lc) * (g.area / g.chord) + 0.5 * kt * c.tangential_spring.squaredNorm();
+    e += 0.5 * (p_.modulus * g.area * inv_lc) * (g.area / g.chord) + 0.5 * kt * c.tangential_spring * c.tangential_spring;
   }
   return e;
 }
