@@ -21,6 +21,31 @@ double bound_value(const Box& box, int axis, bool upper) {
   return upper ? box.hi[axis] : box.lo[axis];
 }
 
+// Sorts pairs (i < j, i < bodies) into (i, j) order in O(pairs + bodies): a counting sort by i,
+// then each body's few pairs by j. A re-sort of 64 000 settled discs touches 250 000 pairs
+// (every bound moves when the boxes are grown again), and std::sort took 20 ms of them.
+void sort_pairs(PairList& pairs, std::size_t bodies, std::vector<std::uint32_t>& ends, PairList& scratch) {
+  ends.assign(bodies + 1, 0);
+  for (const Pair& p : pairs) ++ends[p.i + 1];
+  for (std::size_t b = 0; b < bodies; ++b) ends[b + 1] += ends[b];
+  scratch.resize(pairs.size());
+  for (const Pair& p : pairs) scratch[ends[p.i]++] = p;  // ends[b]: now the end of body b's pairs
+  const auto by_j = [](const Pair& a, const Pair& b) { return a.j < b.j; };
+  std::size_t begin = 0;
+  for (std::size_t b = 0; b < bodies; ++b) {
+    const auto first = scratch.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto last = scratch.begin() + static_cast<std::ptrdiff_t>(ends[b]);
+    if (last - first > 16) {
+      std::sort(first, last, by_j);  // a wall's row of neighbours
+    } else {
+      for (auto k = first + (first != last); k < last; ++k)
+        for (auto at = k; at > first && by_j(*at, *(at - 1)); --at) std::iter_swap(at, at - 1);
+    }
+    begin = ends[b];
+  }
+  pairs.swap(scratch);
+}
+
 }  // namespace
 
 void SweepAndPrune::rebuild(const World& world) {
@@ -50,7 +75,7 @@ void SweepAndPrune::rebuild(const World& world) {
     }
     open.push_back(bound.body);
   }
-  std::sort(candidates_.begin(), candidates_.end());
+  sort_pairs(candidates_, bodies_, pair_ends_, merged_);
 }
 
 void SweepAndPrune::append_new_bodies(const World& world) {
@@ -133,7 +158,7 @@ Broadphase::Found SweepAndPrune::current_pairs(const World& world, TaskSystem& t
   // Every touched pair is decided by its final boxes: in if they overlap, out if not.
   PairList& touched = touched_[0];
   touched.insert(touched.end(), touched_[1].begin(), touched_[1].end());
-  std::sort(touched.begin(), touched.end());
+  sort_pairs(touched, bodies_, pair_ends_, merged_);
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   merged_.clear();
   std::size_t c = 0;

@@ -51,6 +51,7 @@ class SweepAndPrune final : public Broadphase {
   std::vector<Box> boxes_;  // the bodies' boxes grown by the skin, as of the last sort
   std::vector<Bound> bounds_[2];
   PairList touched_[2], candidates_, merged_;
+  std::vector<std::uint32_t> pair_ends_;  // sort_pairs' scratch: where each body's pairs end
   std::size_t bodies_ = 0;
   std::uint64_t renumber_version_ = ~0ull;
   // Since the last current_pairs: bodies boxes_posed has checked, and whether a box had left.

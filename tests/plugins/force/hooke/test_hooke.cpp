@@ -1,6 +1,6 @@
 // The hooke force law and the velocity-Verlet integrator against analytic answers: free fall,
-// a disc bouncing on the floor, two discs head-on, energy conservation without damping, and a
-// disc that slides, then rolls, on a rough floor.
+// a disc bouncing on the floor, two discs head-on, energy conservation without damping, a disc
+// that slides, then rolls, on a rough floor, and a sticking spring that turns with its contact.
 #include "force/hooke/hooke.hpp"
 
 #include <gtest/gtest.h>
@@ -167,6 +167,31 @@ TEST(Hooke, NoForceWithoutOverlapAndNeverAttractive) {
   }
   EXPECT_EQ(w.bodies.force[2], Vec2(0, 0));
   EXPECT_EQ(w.bodies.force[3], Vec2(0, 0));
+}
+
+// The tangential spring is a stretch along the tangent: as the contact turns, the spring turns
+// with it, keeping its length, so a sticking contact's tangential force is -kt xi along the new
+// tangent however far it turned (a spring only projected onto the new tangent, LAMMPS's rule,
+// would have lost a factor cos 40 deg = 0.77 here).
+TEST(Hooke, StickingSpringTurnsWithTheContactAndKeepsItsStretch) {
+  const double kn = 1e6, kt = 4e5, overlap = 1e-3, stretch = -2e-5;
+  auto run = setup("hooke kn 1e6 kt 4e5 damping 0 friction 1", 1e-6);
+  World& w = run->world();
+  add_disc(w, 0.01, Vec2(0, 0));
+  add_disc(w, 0.01, Vec2(0.02 - overlap, 0));
+  for (double turn : {0.0, 0.7}) {  // radians: the pair turned rigidly about body 0
+    w.bodies.position[1] = (0.02 - overlap) * Vec2(std::cos(turn), std::sin(turn));
+    run->sim->run(0, 0, nullptr);  // forces only: the set-up pass leaves the history as it is
+    ASSERT_EQ(w.contacts.size(), 1u);
+    Contact& c = w.contacts.records()[0];
+    ASSERT_TRUE(c.touching);
+    if (turn == 0) c.tangential_spring = stretch;
+    ASSERT_EQ(c.tangential_spring, stretch) << "turn " << turn;
+    run->sim->run(0, 0, nullptr);
+    const Vec2 f = w.contacts.loads()[0].force, n(std::cos(turn), std::sin(turn));
+    EXPECT_NEAR(f.dot(n), kn * overlap, 1e-9 * kn * overlap) << "turn " << turn;
+    EXPECT_NEAR(f.dot(perp(n)), -kt * stretch, 1e-9 * kt * std::abs(stretch)) << "turn " << turn;
+  }
 }
 
 }  // namespace
