@@ -27,8 +27,8 @@ def scaled_variables(particles, seed):
     """The heap case's variables for N particles: the pour lasts N / rate, the spot and the
     floor grow with the heap's size (~ sqrt N), and the heap gets time to come to rest: 2 s and
     a second per 500 particles, and at least 5 s, for a small heap slumps on for seconds (300
-    discs given 2.6 s still had avalanches, and 1 seed in 12 had its floor carrying 12% more
-    than the weight at the end; with 5 s the floor check passed for all of 12 seeds)."""
+    discs given 2.6 s still had avalanches, and 1 seed in 8 had its floor carrying 12% more
+    than the weight at the end; with 5 s the worst of 12 seeds was off by 1.0%)."""
     size = math.sqrt(particles / 1500)
     pour, rest = particles / 100, max(5, 2 + particles / 500)
     return {"seed": seed, "count": particles, "height": round(0.1 + 0.3 * size, 4),
