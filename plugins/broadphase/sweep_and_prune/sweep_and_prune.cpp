@@ -31,17 +31,12 @@ void sort_pairs(PairList& pairs, std::size_t bodies, std::vector<std::uint32_t>&
   for (std::size_t b = 0; b < bodies; ++b) ends[b + 1] += ends[b];
   scratch.resize(pairs.size());
   for (const Pair& p : pairs) scratch[ends[p.i]++] = p;  // ends[b]: now the end of body b's pairs
+  // A body's pairs are a handful (std::sort takes those by insertion), a wall's a row of them.
   const auto by_j = [](const Pair& a, const Pair& b) { return a.j < b.j; };
   std::size_t begin = 0;
   for (std::size_t b = 0; b < bodies; ++b) {
-    const auto first = scratch.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto last = scratch.begin() + static_cast<std::ptrdiff_t>(ends[b]);
-    if (last - first > 16) {
-      std::sort(first, last, by_j);  // a wall's row of neighbours
-    } else {
-      for (auto k = first + (first != last); k < last; ++k)
-        for (auto at = k; at > first && by_j(*at, *(at - 1)); --at) std::iter_swap(at, at - 1);
-    }
+    std::sort(scratch.begin() + static_cast<std::ptrdiff_t>(begin), scratch.begin() + static_cast<std::ptrdiff_t>(ends[b]),
+              by_j);
     begin = ends[b];
   }
   pairs.swap(scratch);
