@@ -14,8 +14,12 @@ std::uint64_t PosedCorners::prepare(const World& world) {
   const ParticleStore& b = world.bodies;
   if (laid_out_for_ != b.layout_version()) {
     offset_.assign(b.size() + 1, 0);
-    for (std::size_t i = 0; i < b.size(); ++i)
-      offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(world.shapes[b.shape[i]].vertices.size());
+    local_.clear();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const std::vector<Vec2>& v = world.shapes[b.shape[i]].vertices;
+      offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(v.size());
+      local_.insert(local_.end(), v.begin(), v.end());
+    }
     corners_.resize(offset_.back());
     boxes_.resize(b.size());
     last_position_.resize(b.size());
@@ -45,7 +49,6 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
       boxes_[i] = {x - r, x + r};
       continue;
     }
-    const Shape& shape = world.shapes[b.shape[i]];
     motion_[i] = fresh_ ? std::numeric_limits<double>::infinity()
                         : (x - last_position_[i]).norm() + b.radius[i] * std::abs(b.angle[i] - last_angle_[i]);
     last_position_[i] = x;
@@ -53,9 +56,11 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
     double s, c;
     sin_cos(b.angle[i], s, c);
     Vec2* out = corners_.data() + offset_[i];
-    for (std::size_t k = 0; k < shape.vertices.size(); ++k) out[k] = x + rotate(shape.vertices[k], c, s);
+    const Vec2* local = local_.data() + offset_[i];
+    const std::size_t n = offset_[i + 1] - offset_[i];
+    for (std::size_t k = 0; k < n; ++k) out[k] = x + rotate(local[k], c, s);
     Box box{out[0], out[0]};
-    for (std::size_t k = 1; k < shape.vertices.size(); ++k) {
+    for (std::size_t k = 1; k < n; ++k) {
       box.lo = box.lo.cwiseMin(out[k]);
       box.hi = box.hi.cwiseMax(out[k]);
     }

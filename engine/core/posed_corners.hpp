@@ -40,6 +40,11 @@ class PosedCorners {
  private:
   std::vector<std::uint32_t> offset_;
   std::vector<Vec2> corners_;
+  // Each polygon's corners in its own frame, copied from its Shape in store order, beside the
+  // posed ones. Posing read them through the body's Shape (a line of its own, and the corners on
+  // the heap between the edge normals); one stream instead made 64 000 roundish heptagons 1.19
+  // times as fast. A layout change copies them again (a pour: once per particle poured).
+  std::vector<Vec2> local_;
   std::vector<Box> boxes_;
   std::vector<Vec2> last_position_;
   std::vector<double> last_angle_, motion_;
