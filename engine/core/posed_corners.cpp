@@ -13,9 +13,17 @@ namespace polydem {
 std::uint64_t PosedCorners::prepare(const World& world) {
   const ParticleStore& b = world.bodies;
   if (laid_out_for_ != b.layout_version()) {
-    offset_.assign(b.size() + 1, 0);
-    local_.clear();
-    for (std::size_t i = 0; i < b.size(); ++i) {
+    // Bodies only added since (a pour): the bodies before keep their corners where they are.
+    std::size_t from = 0;
+    if (renumbered_for_ == b.renumber_version() && !offset_.empty() && offset_.size() <= b.size() + 1) {
+      from = offset_.size() - 1;
+      local_.resize(offset_.back());
+    } else {
+      offset_.assign(1, 0);
+      local_.clear();
+    }
+    offset_.resize(b.size() + 1);
+    for (std::size_t i = from; i < b.size(); ++i) {
       const std::vector<Vec2>& v = world.shapes[b.shape[i]].vertices;
       offset_[i + 1] = offset_[i] + static_cast<std::uint32_t>(v.size());
       local_.insert(local_.end(), v.begin(), v.end());
@@ -26,6 +34,7 @@ std::uint64_t PosedCorners::prepare(const World& world) {
     last_angle_.resize(b.size());
     motion_.resize(b.size());
     laid_out_for_ = b.layout_version();
+    renumbered_for_ = b.renumber_version();
     fresh_ = true;
   } else {
     fresh_ = false;

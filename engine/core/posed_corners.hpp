@@ -43,13 +43,14 @@ class PosedCorners {
   // Each polygon's corners in its own frame, copied from its Shape in store order, beside the
   // posed ones. Posing read them through the body's Shape (a line of its own, and the corners on
   // the heap between the edge normals); one stream instead made 64 000 roundish heptagons 1.19
-  // times as fast. A layout change copies them again (a pour: once per particle poured).
+  // times as fast. Bodies added (a pour) have theirs appended; a renumbering copies all again.
   std::vector<Vec2> local_;
   std::vector<Box> boxes_;
   std::vector<Vec2> last_position_;
   std::vector<double> last_angle_, motion_;
   bool fresh_ = true;  // the layout is new: no pose before this one
   std::uint64_t laid_out_for_ = ~0ull;  // the store's layout version the offsets were built for
+  std::uint64_t renumbered_for_ = ~0ull;  // and its renumbering version
 };
 
 }  // namespace polydem
