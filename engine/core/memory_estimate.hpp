@@ -1,15 +1,17 @@
 #pragma once
 // What a particle costs in memory, to refuse a case that cannot fit before any work starts
-// (rather than to be killed by the kernel an hour into a pour). The figure is an upper bound
-// for polygons: the store's arrays with Gear's derivatives, a roundish shape of its own, posed
-// corners, about two contacts and the broadphase's entries. Measured peak resident memory per
-// particle is in README.md (Benchmarks).
+// (rather than to be killed by the kernel an hour into a pour). The figure is a little above
+// what a roundish heptagon measured at 16 000 and 64 000 (2.32 kB, `polydem bench`'s
+// peak_bytes_per_particle, 2026-12-18): the store's arrays with Gear's derivatives, a shape of
+// its own, its corners in its own frame and posed, about two contacts and the broadphase's
+// entries. Discs take less, polygons of more corners more. Measured figures are in README.md
+// (Benchmarks).
 #include <cstddef>
 #include <unistd.h>
 
 namespace polydem {
 
-inline constexpr double kBytesPerParticleEstimate = 2048;
+inline constexpr double kBytesPerParticleEstimate = 2400;
 
 // Physical memory of the machine, bytes (0 if unknown: then nothing is refused).
 inline double physical_memory_bytes() {
