@@ -9,6 +9,7 @@ add_executable(polydem_tests
   core/test_shape_library_cgal.cpp
   core/test_contact_table.cpp
   core/test_spatial_order.cpp
+  core/test_posed_corners.cpp
   core/test_state_stream.cpp
   core/test_world_state.cpp
   core/test_registry.cpp
