@@ -17,7 +17,6 @@ std::uint64_t PosedCorners::prepare(const World& world) {
     std::size_t from = 0;
     if (renumbered_for_ == b.renumber_version() && !offset_.empty() && offset_.size() <= b.size() + 1) {
       from = offset_.size() - 1;
-      local_.resize(offset_.back());
     } else {
       offset_.assign(1, 0);
       local_.clear();

@@ -10,18 +10,10 @@
 #include "core/spatial_order.hpp"
 #include "core/world.hpp"
 #include "sched/task_system.hpp"
+#include "support/posed_polygon.hpp"
 
 namespace polydem {
 namespace {
-
-Shape regular(int corners, double radius, double turn) {
-  std::vector<Vec2> v;
-  for (int k = 0; k < corners; ++k) {
-    const double a = turn + 2 * M_PI * k / corners;
-    v.emplace_back(radius * std::cos(a), radius * std::sin(a));
-  }
-  return make_polygon(v);
-}
 
 // Every body's corners as the definition gives them (libm's sin and cos: within a few ulps of
 // the engine's sin_cos, so compared to 1e-15 m on bodies of centimetres).
@@ -29,12 +21,10 @@ void expect_posed_as_defined(const World& w, const PosedCorners& posed, const st
   const ParticleStore& b = w.bodies;
   for (std::size_t i = 0; i < b.size(); ++i) {
     const std::vector<Vec2>& local = w.shapes[b.shape[i]].vertices;
-    ASSERT_EQ(posed.count(static_cast<std::uint32_t>(i)), static_cast<int>(local.size())) << what << ", body " << i;
-    const double c = std::cos(b.angle[i]), s = std::sin(b.angle[i]);
-    for (std::size_t k = 0; k < local.size(); ++k) {
-      const Vec2 expected = b.position[i] + Vec2(c * local[k].x() - s * local[k].y(), s * local[k].x() + c * local[k].y());
-      EXPECT_NEAR((posed.of(i)[k] - expected).norm(), 0.0, 1e-15) << what << ", body " << i << " corner " << k;
-    }
+    ASSERT_EQ(posed.count(i), static_cast<int>(local.size())) << what << ", body " << i;
+    const test::Posed expected = test::place(local, b.position[i], b.angle[i]);
+    for (std::size_t k = 0; k < local.size(); ++k)
+      EXPECT_NEAR((posed.of(i)[k] - expected.corners[k]).norm(), 0.0, 1e-15) << what << ", body " << i << " corner " << k;
   }
 }
 
@@ -49,7 +39,8 @@ TEST(PosedCorners, FollowTheStoreAsBodiesArriveAndAreRenumbered) {
     if (n % 5 == 4) {
       body.shape = w.shapes.add(make_disc(0.004));
     } else {
-      body.shape = w.shapes.add(regular(3 + n % 6, 0.004 + 0.0001 * n, 0.1 * n));  // each its own shape
+      // each its own shape
+      body.shape = w.shapes.add(make_polygon(test::regular_polygon(3 + n % 6, 0.004 + 0.0001 * n, {0, 0}, 0.1 * n)));
     }
     w.bodies.add(body, w.shapes, 0);
     kept.update(w, tasks);

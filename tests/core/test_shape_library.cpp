@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/posed_polygon.hpp"
+
 namespace polydem {
 namespace {
 
@@ -20,14 +22,7 @@ constexpr double kTol = 1e-12;
                                        << " relative";
 }
 
-std::vector<Vec2> regular_polygon(int n, double circumradius, Vec2 centre = {0, 0}, double phase = 0) {
-  std::vector<Vec2> p;
-  for (int k = 0; k < n; ++k) {
-    const double a = phase + 2 * M_PI * k / n;
-    p.push_back(centre + circumradius * Vec2(std::cos(a), std::sin(a)));
-  }
-  return p;
-}
+using test::regular_polygon;
 
 TEST(MakeDisc, AreaAndSecondMoment) {
   for (double r : {0.001, 0.5, 3.0}) {
