@@ -3,8 +3,9 @@
 // A dense hexagonal packing of N particles in a box under gravity, the same stages as the heap
 // cases (polygons: sweep_and_prune, closest_feature, overlap_area, gear 3; discs: hooke and
 // velocity_verlet as the peer codes use). After a warm-up in which the packing settles into
-// contact (0.5 s of simulated time by default: 67 rows of heptagons ring until about 0.35 s and
-// then hold ~1.95 contacts per particle), the same S steps are timed `repeat` times in a row;
+// contact and is quenched to rest (0.5 s of simulated time by default: 67 rows of heptagons ring
+// until about 0.35 s and then hold ~1.95 contacts per particle; see warm_up), the same S steps
+// are timed `repeat` times in a row;
 // `--save` keeps the warmed-up packing and `--from` times it again without the warm-up (a
 // 64000-heptagon warm-up is ten minutes). The JSON gives every repetition,
 // the median and the best, and the stage breakdown of the best. Case reading and packing are
@@ -95,11 +96,14 @@ std::string packing_case(const std::string& shape, long particles, int corners, 
   constexpr long kMaxRows = 67;
   const long per_row = std::max({1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(particles)))),
                                  (particles + kMaxRows - 1) / kMaxRows});
-  const long rows = (particles + per_row - 1) / per_row;
   const double width = (static_cast<double>(per_row) + 0.5) * 2 * r;
-  // A spare row: fill_region's hexagonal pitch is 2 r (1 + 1e-9), so that rounding never makes
-  // neighbours touch, and a row shifted by half a pitch then holds per_row - 1 in this width.
-  // Where rows * per_row leaves no slack for that (N = 16000), the spare row takes the rest.
+  // fill_region skips a place where a particle would touch a wall, and its hexagonal pitch is
+  // 2 r (1 + 1e-9), so that rounding never makes neighbours touch. So in this width every row
+  // holds per_row - 1 (a full row loses its first place to the left wall, a row shifted by half
+  // a pitch its last to the pitch's excess), and the bottom row on the floor stays empty. The
+  // region is then rows + 2 rows high, with enough rows for N: 67 for 4500, 16000 and 64000.
+  long rows = (particles + per_row - 1) / per_row;
+  while ((rows + 1) * (per_row - 1) < particles) ++rows;
   const double height = (static_cast<double>(rows) + 2) * std::sqrt(3.0) * r + 2 * r;
   const bool disc = shape == "disc";
   std::ostringstream c;
@@ -142,6 +146,55 @@ void save_packing(const World& w, const std::string& dir, const std::string& cas
     out << "# polydem bench --save: the settled packing, timed from here (bench/vs_peers runs it everywhere)\n"
         << case_text;
   });
+}
+
+// Kinetic energy of the mobile bodies, translation and rotation (J per unit depth).
+double kinetic_energy(const ParticleStore& b) {
+  double e = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (!b.fixed(i)) e += b.mass[i] * b.velocity[i].squaredNorm() + b.inertia[i] * b.omega[i] * b.omega[i];
+  return e / 2;
+}
+
+// Stops every mobile body where it is. The accelerations stay: they are the forces' and the
+// corrector keeps them; the higher Gear derivatives go with the motion they described.
+void stop_bodies(ParticleStore& b) {
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.fixed(i)) continue;
+    b.velocity[i] = Vec2::Zero();
+    b.omega[i] = 0;
+    for (std::size_t d = 1; d < b.position_derivatives[i].size(); ++d) {
+      b.position_derivatives[i][d] = Vec2::Zero();
+      b.angle_derivatives[i][d] = 0;
+    }
+  }
+}
+
+// The warm-up: the rows fall into contact (the first half), a quench takes the ringing out (the
+// next two fifths), and the packing then runs free, so that what is timed is the engine's own
+// dynamics. Without the quench a wide bed went on bouncing as a whole: after 0.5 s, 64 000
+// heptagons moved at a median 4.5 cm/s (the bed's mean vy +4.8 cm/s) and 1000 at 0.04 cm/s, so
+// that the sizes were timed in different states, the large ones spending the skin and the
+// narrowphase's motion bound on a motion that brings no pair closer. The quench stops every body
+// when the kinetic energy has passed a maximum (checked every 20 steps): for one mode of
+// vibration that is where it passes its rest position, so stopping there leaves nothing of it.
+void warm_up(Simulation& sim, long steps) {
+  constexpr long kChunk = 20;
+  const long fall = steps / 2, quench = steps * 2 / 5;
+  sim.run(fall, fall, nullptr);
+  double last = kinetic_energy(sim.world().bodies);
+  for (long done = 0; done + kChunk <= quench; done += kChunk) {
+    sim.run(kChunk, kChunk, nullptr);
+    const double now = kinetic_energy(sim.world().bodies);
+    if (now < last) {
+      stop_bodies(sim.world().bodies);
+      last = 0;
+    } else {
+      last = now;
+    }
+  }
+  const long rest = steps - fall - quench / kChunk * kChunk;
+  sim.run(rest, rest, nullptr);
 }
 
 }  // namespace
@@ -209,7 +262,8 @@ int bench_command(int argc, char** argv) {
   sim.execute(script, nullptr);
   // A loaded packing only needs its Gear derivatives back and the loading's transient gone.
   if (warmup < 0) warmup = !from.empty() ? 1000 : static_cast<long>(std::lround(0.5 / sim.world().dt));
-  sim.run(warmup, warmup, nullptr);
+  if (!from.empty()) sim.run(warmup, warmup, nullptr);
+  else warm_up(sim, warmup);
   if (!save.empty()) {
     save_packing(sim.world(), save, packing_case(shape, particles, corners, save) + sort_line + "run " + std::to_string(steps) + "\n");
     write_file_atomically(save + "/bench.txt", [&](std::ostream& out) {

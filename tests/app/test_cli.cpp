@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "support/case_run.hpp"
 #include "support/shell.hpp"
@@ -178,6 +181,11 @@ TEST(Cli, BenchPrintsItsJson) {
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
   EXPECT_EQ(polydem("bench --shape cube").status, 2);
   EXPECT_EQ(polydem("bench --particles 1").status, 2);
+  // Every N gets a box that holds it: 4, 100 and 121 once did not (fill_region placed one short).
+  for (const char* n : {"2", "4", "100", "121"}) {
+    Result small = polydem(std::string("bench --particles ") + n + " --steps 1 --warmup 0 --repeat 1 --threads 1");
+    EXPECT_EQ(small.status, 0) << n << ": " << small.output;
+  }
 }
 
 TEST(Cli, BenchSavesAPolygonPackingThatRunsAgain) {
@@ -200,6 +208,34 @@ TEST(Cli, BenchSavesAPolygonPackingThatRunsAgain) {
   Result missing = polydem("bench --from " + dir + "/nothing");
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.output.find("no packing there"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, BenchWarmsUpToAPackingAtRest) {
+  // What the benchmark times must be a settled packing at every size. 1000 heptagons after 0.2 s
+  // of falling and ringing moved at a median 15 mm/s without the warm-up's quench and 0.7 mm/s
+  // with it; at rest means well under the speed a grain gains falling its own size, sqrt(g d)
+  // = 0.31 m/s: here a hundredth of that.
+  const std::string dir = test::temp_dir("cli_bench_rest");
+  Result r = polydem("bench --shape heptagon --particles 1000 --steps 5 --warmup 10000 --repeat 1 --save " + dir + "/p");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir + "/p/packing.csv");
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line, "id,x,y,angle,vx,vy,omega,radius,corners,density");
+  std::vector<double> speeds;
+  while (std::getline(in, line)) {
+    double field[6];
+    std::istringstream row(line);
+    for (double& f : field) {
+      std::string word;
+      std::getline(row, word, ',');
+      f = std::stod(word);
+    }
+    speeds.push_back(std::hypot(field[4], field[5]));
+  }
+  ASSERT_EQ(speeds.size(), 1000u);
+  std::nth_element(speeds.begin(), speeds.begin() + 500, speeds.end());
+  EXPECT_LT(speeds[500], 0.01 * std::sqrt(9.81 * 0.01));
 }
 
 }  // namespace
