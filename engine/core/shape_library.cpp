@@ -101,10 +101,10 @@ std::uint32_t ShapeLibrary::add(Shape shape) {
 
 std::vector<std::uint32_t> ShapeLibrary::reorder(const std::vector<std::uint32_t>& order) {
   const std::vector<std::uint32_t> map = inverse_permutation(order, shapes_.size(), "ShapeLibrary::reorder");
-  std::vector<Shape> copies;
-  copies.reserve(shapes_.size());
-  for (std::uint32_t old : order) copies.push_back(shapes_[old]);  // a copy: fresh corner arrays, in order
-  shapes_.swap(copies);
+  std::vector<Shape> moved;
+  moved.reserve(shapes_.size());
+  for (std::uint32_t old : order) moved.push_back(std::move(shapes_[old]));
+  shapes_.swap(moved);
   index_.clear();
   for (std::uint32_t k = 0; k < shapes_.size(); ++k) index_.emplace(key_of(shapes_[k]), k);
   return map;
