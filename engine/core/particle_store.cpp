@@ -58,6 +58,7 @@ std::vector<std::uint32_t> ParticleStore::remove(const std::vector<char>& doomed
   for_each_array([&](auto& v) { compact(v, doomed); });
   ++layout_version_;
   ++renumber_version_;
+  last_renumbering_ = map;
   return map;
 }
 
@@ -71,6 +72,7 @@ std::vector<std::uint32_t> ParticleStore::permute(const std::vector<std::uint32_
   });
   ++layout_version_;
   ++renumber_version_;
+  last_renumbering_ = map;
   return map;
 }
 

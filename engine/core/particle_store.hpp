@@ -49,6 +49,11 @@ class ParticleStore {
   std::uint64_t layout_version() const { return layout_version_; }
   // Changes when bodies are removed or reordered (indices shift); additions only append.
   std::uint64_t renumber_version() const { return renumber_version_; }
+  // The old -> new index map of the last renumbering (remove() or permute(); kRemoved for a
+  // removed body), which made renumber_version() what it is: a stage that keeps state per body
+  // can renumber it instead of building it again. Empty before any renumbering, and in a store
+  // restored from a checkpoint.
+  const std::vector<std::uint32_t>& last_renumbering() const { return last_renumbering_; }
 
   // The counters that are not per body, for checkpoints: a restored store must hand out the
   // same next ids and report the same versions as the one that was saved.
@@ -61,6 +66,7 @@ class ParticleStore {
     return {mobile_count_, next_mobile_id_, next_fixed_id_, layout_version_, renumber_version_};
   }
   void restore_counters(const Counters& c) {
+    last_renumbering_.clear();  // whatever it was, it did not lead to the restored version
     mobile_count_ = c.mobile_count;
     next_mobile_id_ = c.next_mobile_id;
     next_fixed_id_ = c.next_fixed_id;
@@ -98,6 +104,7 @@ class ParticleStore {
   std::int64_t next_mobile_id_ = 0;  // never reused, also after removals
   std::uint64_t layout_version_ = 0;
   std::uint64_t renumber_version_ = 0;
+  std::vector<std::uint32_t> last_renumbering_;
   std::int64_t next_fixed_id_ = -1;
 };
 

@@ -74,6 +74,32 @@ void SweepAndPrune::rebuild(const World& world) {
   sort_pairs(candidates_, bodies_, pair_ends_, merged_);
 }
 
+void SweepAndPrune::rename(const std::vector<std::uint32_t>& old_to_new) {
+  constexpr std::uint32_t kGone = ParticleStore::kRemoved;
+  std::size_t survivors = 0;
+  for (std::uint32_t to : old_to_new) survivors += to != kGone;
+  // Bounds keep their places along each axis: only ties of one kind at one value, which never
+  // decide an overlap, may now be out of the body order, and the next sort puts them back.
+  for (std::vector<Bound>& v : bounds_) {
+    std::size_t out = 0;
+    for (const Bound& bound : v)
+      if (old_to_new[bound.body] != kGone) v[out++] = {bound.value, old_to_new[bound.body], bound.upper};
+    v.resize(out);
+  }
+  std::vector<Box> boxes(survivors);
+  for (std::size_t old = 0; old < old_to_new.size(); ++old)
+    if (old_to_new[old] != kGone) boxes[old_to_new[old]] = boxes_[old];
+  boxes_.swap(boxes);
+  std::size_t out = 0;
+  for (const Pair& p : candidates_) {
+    const std::uint32_t i = old_to_new[p.i], j = old_to_new[p.j];
+    if (i != kGone && j != kGone) candidates_[out++] = {std::min(i, j), std::max(i, j)};
+  }
+  candidates_.resize(out);
+  bodies_ = survivors;
+  sort_pairs(candidates_, bodies_, pair_ends_, merged_);
+}
+
 void SweepAndPrune::append_new_bodies(const World& world) {
   // New bodies join at the right end of each axis; the next sort moves them into place, and
   // every pair whose order changes on the way is touched and checked.
@@ -134,18 +160,30 @@ void SweepAndPrune::boxes_posed(const World& world, std::size_t begin, std::size
 
 Broadphase::Found SweepAndPrune::current_pairs(const World& world, TaskSystem& tasks, PairList&) {
   // Whether boxes_posed saw every body since the last call (the engine's step), and what it saw.
-  const bool all_checked = checked_.exchange(0, std::memory_order_relaxed) == world.bodies.size();
+  bool all_checked = checked_.exchange(0, std::memory_order_relaxed) == world.bodies.size();
   const bool box_left = box_left_.exchange(false, std::memory_order_relaxed);
+  bool renamed = false;
   if (renumber_version_ != world.bodies.renumber_version() || world.bodies.size() < bodies_) {
+    // One renumbering since the last call, of the bodies this table holds, can be followed;
+    // anything else (the first call, a restored store, two renumberings) builds it again.
+    const std::vector<std::uint32_t>& map = world.bodies.last_renumbering();
+    const bool follow = renumber_version_ != ~0ull && world.bodies.renumber_version() == renumber_version_ + 1 &&
+                        map.size() == bodies_ && boxes_.size() == bodies_;
     renumber_version_ = world.bodies.renumber_version();
-    grow_boxes(world);
-    rebuild(world);
-    return {&candidates_, true};
+    if (!follow) {
+      grow_boxes(world);
+      rebuild(world);
+      return {&candidates_, true};
+    }
+    rename(map);
+    // boxes_posed compared the new poses with the boxes under their old numbers.
+    all_checked = false;
+    renamed = true;
   }
-  // Nothing came and nothing left its grown box: the pair set is what it was. (With skin 0 this
-  // holds only when nothing moved, and the sort would find no swap either.)
+  // Nothing came and nothing left its grown box: the pair set is what it was, renamed perhaps.
+  // (With skin 0 this holds only when nothing moved, and the sort would find no swap either.)
   if (world.bodies.size() == bodies_ && (all_checked ? !box_left : boxes_inside(world, 0, bodies_)))
-    return {&candidates_, false};
+    return {&candidates_, renamed};
   grow_boxes(world);
   append_new_bodies(world);
   tasks.parallel_for(2, 1, [&](std::size_t begin, std::size_t end, unsigned) {

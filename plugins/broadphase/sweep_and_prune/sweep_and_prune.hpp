@@ -9,7 +9,11 @@
 //
 // x and y are two tasks on the task system; their touched pairs are merged in a fixed order, so
 // the pair list is the same for any thread count. Bodies added since the last step are appended
-// and sorted in like any other move; removals (indices shift) rebuild from scratch.
+// and sorted in like any other move. A renumbering (the spatial sort, removals) renames the
+// bodies in the sorted bounds, the grown boxes and the pairs, which keep their order and
+// meaning: no body moved. Rebuilding from scratch instead, as a restored run must, was half of
+// a spatial sort's cost (64 000 discs: the rebuild and its sort of the bounds, 48% of a run
+// sorting every step).
 //
 // `skin` (m) sorts boxes grown by that much on every side, as LAMMPS's neighbour skin: the pairs
 // are those whose grown boxes overlap (a superset), and while every body's box stays inside the
@@ -42,6 +46,8 @@ class SweepAndPrune final : public Broadphase {
     bool upper;
   };
   void rebuild(const World& world);
+  // Follows the store's last renumbering (old -> new, ParticleStore::kRemoved for a body gone).
+  void rename(const std::vector<std::uint32_t>& old_to_new);
   void append_new_bodies(const World& world);
   void sort_axis(int axis, const World& world, PairList& touched);
   void grow_boxes(const World& world);

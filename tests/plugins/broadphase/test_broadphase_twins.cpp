@@ -1,7 +1,10 @@
 // The fast broadphases against brute_force, step by step: bodies of mixed sizes and shapes
 // (discs, polygons, fixed walls) wander at random for thousands of steps while new ones are
-// inserted and old ones removed; the pair lists must be identical at every step.
+// inserted, old ones removed and all put in a new order; the pair lists must be identical at
+// every step (with a skin: a superset, and no pair farther apart than the skin allows).
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "broadphase/brute_force/brute_force.hpp"
 #include "broadphase/cell_list/cell_list.hpp"
@@ -35,7 +38,18 @@ void fill_world(World& w, Rng& rng) {
   for (int k = 0; k < 300; ++k) add_random_body(w, rng);
 }
 
-void check_against_brute_force(Broadphase& fast, unsigned threads, int steps) {
+// Puts the mobile bodies in a random order (walls stay first), as the spatial sort renumbers.
+void shuffle_bodies(World& w, Rng& rng) {
+  std::vector<std::uint32_t> order(w.bodies.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+  for (std::size_t k = order.size() - 1; k > 2; --k)
+    std::swap(order[k], order[2 + static_cast<std::size_t>(rng.uniform() * static_cast<double>(k - 1))]);
+  w.reorder_bodies(order);
+}
+
+// With skin > 0 the fast set must hold every pair brute_force finds, and only pairs whose boxes
+// grown by twice the skin overlap (each body is inside its box grown at the last sort).
+void check_against_brute_force(Broadphase& fast, unsigned threads, int steps, double skin = 0) {
   World w;
   Rng rng(31);
   fill_world(w, rng);
@@ -59,10 +73,21 @@ void check_against_brute_force(Broadphase& fast, unsigned threads, int steps) {
       for (int k = 0; k < 5; ++k) doomed[2 + static_cast<std::size_t>(rng.uniform() * (b.size() - 2))] = 1;
       w.remove_bodies(doomed);
     }
+    if (step % 13 == 6) shuffle_bodies(w, rng);
+    if (step % 29 == 10) shuffle_bodies(w, rng), shuffle_bodies(w, rng);  // two renumberings in one step
     w.corners.update(w, tasks);
     reference.find_pairs(w, tasks, expected);
     fast.find_pairs(w, tasks, got);
-    ASSERT_EQ(got, expected) << "step " << step << ", " << b.size() << " bodies";
+    if (skin == 0) {
+      ASSERT_EQ(got, expected) << "step " << step << ", " << b.size() << " bodies";
+    } else {
+      ASSERT_TRUE(std::includes(got.begin(), got.end(), expected.begin(), expected.end())) << "step " << step;
+      const Vec2 grow(2 * skin, 2 * skin);
+      const std::vector<Box>& tight = w.corners.boxes();
+      for (const Pair& p : got)
+        ASSERT_TRUE(overlap({tight[p.i].lo - grow, tight[p.i].hi + grow}, {tight[p.j].lo - grow, tight[p.j].hi + grow}))
+            << "step " << step << ": " << p.i << ", " << p.j << " are farther apart than the skin allows";
+    }
     most = std::max(most, expected.size());
   }
   EXPECT_GT(most, 200u) << "too few pairs to mean anything";
@@ -73,6 +98,44 @@ TEST(SweepAndPrune, SamePairsAsBruteForceEveryStep) {
     SweepAndPrune sap;
     check_against_brute_force(sap, threads, 3000);
   }
+}
+
+// With a skin the sort is skipped while no box leaves its margin, also across renumberings,
+// which the sweep follows by renaming what it holds: the set must stay complete.
+TEST(SweepAndPrune, WithASkinFollowsRenumberings) {
+  SweepAndPrune sap(0.004);
+  check_against_brute_force(sap, 2, 3000, 0.004);
+}
+
+// A renumbering moves no body: the sweep renames the pairs it holds instead of sorting boxes
+// grown afresh, which would give another superset (bodies have moved inside their margins since
+// the boxes were grown).
+TEST(SweepAndPrune, RenamesItsPairsAcrossARenumbering) {
+  World w;
+  Rng rng(33);
+  fill_world(w, rng);
+  ThreadPoolTaskSystem tasks(1);
+  SweepAndPrune sap(0.004);
+  PairList scratch;
+  w.corners.update(w, tasks);
+  const PairList grown = *sap.current_pairs(w, tasks, scratch).pairs;
+  ParticleStore& b = w.bodies;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (!b.fixed(i)) b.position[i] += Vec2(rng.uniform(-0.003, 0.003), rng.uniform(-0.003, 0.003));
+  w.corners.update(w, tasks);
+  const Broadphase::Found moved = sap.current_pairs(w, tasks, scratch);
+  ASSERT_FALSE(moved.changed) << "every body stays inside its margin";
+  shuffle_bodies(w, rng);
+  w.corners.update(w, tasks);
+  const Broadphase::Found renamed = sap.current_pairs(w, tasks, scratch);
+  EXPECT_TRUE(renamed.changed) << "the pairs' numbers changed";
+  const std::vector<std::uint32_t>& map = b.last_renumbering();
+  PairList expected;
+  for (const Pair& p : grown) expected.push_back({std::min(map[p.i], map[p.j]), std::max(map[p.i], map[p.j])});
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(*renamed.pairs, expected);
+  SweepAndPrune fresh(0.004);
+  EXPECT_NE(*fresh.current_pairs(w, tasks, scratch).pairs, expected) << "a rebuild would give the same: no test";
 }
 
 // The posing pass's box check (boxes_posed) stands in for the serial one: two sweeps with a
