@@ -105,8 +105,9 @@ std::vector<std::uint32_t> ShapeLibrary::reorder(const std::vector<std::uint32_t
   moved.reserve(shapes_.size());
   for (std::uint32_t old : order) moved.push_back(std::move(shapes_[old]));
   shapes_.swap(moved);
-  index_.clear();
-  for (std::uint32_t k = 0; k < shapes_.size(); ++k) index_.emplace(key_of(shapes_[k]), k);
+  // A shape's key is its own, wherever it goes: renumber the entries in place. Building the
+  // index again allocated a node for every shape, a fifth of a sort of 64 000 heptagons.
+  for (auto& entry : index_) entry.second = map[entry.second];
   return map;
 }
 
