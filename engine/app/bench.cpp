@@ -48,7 +48,9 @@ void bench_help() {
   std::cout << kBenchUsage
             << "Times S steps of a settled, dense packing of N particles in a box (no pouring) after W warm-up\n"
                "steps, R times, and prints JSON: particle_steps_per_second (median), the best, contacts, and\n"
-               "seconds per stage; the best repetition's stage table goes to stderr.\n"
+               "seconds per stage; the best repetition's stage table goes to stderr. In the warm-up the rows\n"
+               "fall into contact (half of it), are quenched to rest (two fifths: every body is stopped when\n"
+               "the kinetic energy has passed a maximum) and run free (the rest).\n"
                "  --shape      heptagon (default), disc, or N-gon for 3 to 64 corners\n"
                "  --particles  N, default 4500            --threads  T, default: every core\n"
                "  --steps      S, default 1000            --warmup   W, default 0.5 s simulated (discs 10000\n"

@@ -11,9 +11,9 @@
 // the pair list is the same for any thread count. Bodies added since the last step are appended
 // and sorted in like any other move. A renumbering (the spatial sort, removals) renames the
 // bodies in the sorted bounds, the grown boxes and the pairs, which keep their order and
-// meaning: no body moved. Rebuilding from scratch instead, as a restored run must, was half of
-// a spatial sort's cost (64 000 discs: the rebuild and its sort of the bounds, 48% of a run
-// sorting every step).
+// meaning: no body moved. Rebuilding from scratch instead, as a restored run must, grows every
+// box afresh, so that the next step measures a new set of pairs: a spatial sort of 64 000 discs
+// took 60 ms that way and takes 12 ms renamed.
 //
 // `skin` (m) sorts boxes grown by that much on every side, as LAMMPS's neighbour skin: the pairs
 // are those whose grown boxes overlap (a superset), and while every body's box stays inside the
