@@ -73,7 +73,10 @@ void check_against_brute_force(Broadphase& fast, unsigned threads, int steps, do
       for (int k = 0; k < 5; ++k) doomed[2 + static_cast<std::size_t>(rng.uniform() * (b.size() - 2))] = 1;
       w.remove_bodies(doomed);
     }
-    if (step % 13 == 6) shuffle_bodies(w, rng);
+    if (step % 13 == 6) {
+      shuffle_bodies(w, rng);
+      if (step % 2 == 0) add_random_body(w, rng);  // one arrives after the renumbering
+    }
     if (step % 29 == 10) shuffle_bodies(w, rng), shuffle_bodies(w, rng);  // two renumberings in one step
     w.corners.update(w, tasks);
     reference.find_pairs(w, tasks, expected);
