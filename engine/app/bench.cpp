@@ -27,6 +27,7 @@
 #include "io/atomic_file.hpp"
 #include "io/json_text.hpp"
 #include "io/run_report.hpp"
+#include "output/thermo/thermo.hpp"
 #include "share_passes_option.hpp"
 #include "sched/thread_pool.hpp"
 #include "sim/simulation.hpp"
@@ -150,12 +151,11 @@ void save_packing(const World& w, const std::string& dir, const std::string& cas
   });
 }
 
-// Kinetic energy of the mobile bodies, translation and rotation (J per unit depth).
-double kinetic_energy(const ParticleStore& b) {
-  double e = 0;
-  for (std::size_t i = 0; i < b.size(); ++i)
-    if (!b.fixed(i)) e += b.mass[i] * b.velocity[i].squaredNorm() + b.inertia[i] * b.omega[i] * b.omega[i];
-  return e / 2;
+// Kinetic energy of the mobile bodies, translation and rotation (J per unit depth), as thermo
+// reports it.
+double kinetic_energy(const World& w) {
+  const EnergyBudget e = body_energy(w);
+  return e.kinetic + e.rotational;
 }
 
 // Stops every mobile body where it is. The accelerations stay: they are the forces' and the
@@ -184,10 +184,10 @@ void warm_up(Simulation& sim, long steps) {
   constexpr long kChunk = 20;
   const long fall = steps / 2, quench = steps * 2 / 5;
   sim.run(fall, fall, nullptr);
-  double last = kinetic_energy(sim.world().bodies);
+  double last = kinetic_energy(sim.world());
   for (long done = 0; done + kChunk <= quench; done += kChunk) {
     sim.run(kChunk, kChunk, nullptr);
-    const double now = kinetic_energy(sim.world().bodies);
+    const double now = kinetic_energy(sim.world());
     if (now < last) {
       stop_bodies(sim.world().bodies);
       last = 0;

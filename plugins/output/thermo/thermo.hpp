@@ -13,6 +13,8 @@ struct EnergyBudget {
 };
 // Gravitational energy is -m g.x, zero at the origin.
 EnergyBudget energy_budget(const World& world);
+// The bodies' part alone (contact left 0): no contact is clipped, for callers that watch motion.
+EnergyBudget body_energy(const World& world);
 
 class ThermoOutput final : public Output {
  public:
