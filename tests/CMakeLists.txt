@@ -72,16 +72,8 @@ if(POLYDEM_SANITIZE)
 else()
   set(polydem_test_timeout 300)
 endif()
-# Of those, a test that expects the two threads to have run side by side at some step (blocks set
-# aside for another segment's contacts) runs with both cores to itself: beside another two-thread
-# test under `ctest -j2` it once had none set aside on 2 threads (README's second quick-start
-# command, 2026-12-18): presumably its helper found no core free, and the caller did every
-# segment alone.
-set(polydem_side_by_side_tests "Determinism.StepsInOnePassOrTwoGiveTheSameState")
-gtest_discover_tests(polydem_tests TEST_FILTER "${polydem_threaded_tests}-${polydem_side_by_side_tests}"
+gtest_discover_tests(polydem_tests TEST_FILTER "${polydem_threaded_tests}"
                      DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout} LABELS threads)
-gtest_discover_tests(polydem_tests TEST_FILTER "${polydem_side_by_side_tests}"
-                     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout} LABELS threads RUN_SERIAL TRUE)
 gtest_discover_tests(polydem_tests TEST_FILTER "-${polydem_threaded_tests}"
                      DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${polydem_test_timeout})
 

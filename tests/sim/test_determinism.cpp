@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
@@ -74,6 +76,40 @@ TEST(Determinism, StepsFusedOrPassByPassGiveTheSameState) {
   }
 }
 
+// A thread pool whose first block of a job of one block per worker (the one-pass step's
+// segments) starts 200 microseconds late, so that a helper gets to its segment before the first
+// segment's records are done and must set blocks aside. Without the head start, a helper that
+// found no core (another test beside it, another tenant of the host) left the caller to walk
+// every segment itself for a whole run: none set aside. Timing only: the blocks are the pool's.
+class HeadStartTasks final : public TaskSystem {
+ public:
+  explicit HeadStartTasks(unsigned threads) : pool_(threads) {}
+  unsigned workers() const override { return pool_.workers(); }
+  void set_alone(bool alone) override { pool_.set_alone(alone); }
+  void parallel_for(std::size_t n, std::size_t grain, const RangeFn& fn) override {
+    if (grain != 1 || n > pool_.workers()) return pool_.parallel_for(n, grain, fn);
+    pool_.parallel_for(n, 1, [&](std::size_t begin, std::size_t end, unsigned worker) {
+      if (begin == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      fn(begin, end, worker);
+    });
+  }
+
+ private:
+  ThreadPoolTaskSystem pool_;
+};
+
+// The case prepared on `threads` threads of a HeadStartTasks pool.
+std::unique_ptr<test::CaseRun> prepare_with_head_start(const std::string& text, unsigned threads,
+                                                       const std::string& dir) {
+  auto run = test::prepare_case(text, 1, dir);
+  run->tasks = std::make_unique<HeadStartTasks>(threads);
+  run->sim = std::make_unique<Simulation>(run->registry, *run->tasks);
+  run->sim->warn = [](const std::string&) {};
+  run->sim->inform = [](const std::string&) {};
+  run->world().output_dir = dir;
+  return run;
+}
+
 // A step whose pair set did not change runs in one pass (Simulation::one_pass_per_step): each
 // thread walks its segment of the bodies, block by block, measuring, loading, summing and
 // correcting, and sets aside the blocks whose contacts an earlier segment holds. Same kernels,
@@ -95,7 +131,7 @@ TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
     // Fused on 1, 2 and 3 threads; not fused on 2 (a run under ThreadSanitizer takes minutes).
     for (const auto& [fuse, threads] : {std::pair{true, 1u}, {true, 2u}, {true, 3u}, {false, 2u}}) {
       const std::string dir = test::temp_dir("one_pass");
-      auto one = test::prepare_case(text, threads, dir);
+      auto one = threads > 1 ? prepare_with_head_start(text, threads, dir) : test::prepare_case(text, threads, dir);
       one->sim->fuse_steps = fuse;
       one->sim->execute(one->script, nullptr);
       const long long steps = one->sim->steps_run();
