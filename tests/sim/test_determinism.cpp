@@ -98,18 +98,6 @@ class HeadStartTasks final : public TaskSystem {
   ThreadPoolTaskSystem pool_;
 };
 
-// The case prepared on `threads` threads of a HeadStartTasks pool.
-std::unique_ptr<test::CaseRun> prepare_with_head_start(const std::string& text, unsigned threads,
-                                                       const std::string& dir) {
-  auto run = test::prepare_case(text, 1, dir);
-  run->tasks = std::make_unique<HeadStartTasks>(threads);
-  run->sim = std::make_unique<Simulation>(run->registry, *run->tasks);
-  run->sim->warn = [](const std::string&) {};
-  run->sim->inform = [](const std::string&) {};
-  run->world().output_dir = dir;
-  return run;
-}
-
 // A step whose pair set did not change runs in one pass (Simulation::one_pass_per_step): each
 // thread walks its segment of the bodies, block by block, measuring, loading, summing and
 // correcting, and sets aside the blocks whose contacts an earlier segment holds. Same kernels,
@@ -131,7 +119,8 @@ TEST(Determinism, StepsInOnePassOrTwoGiveTheSameState) {
     // Fused on 1, 2 and 3 threads; not fused on 2 (a run under ThreadSanitizer takes minutes).
     for (const auto& [fuse, threads] : {std::pair{true, 1u}, {true, 2u}, {true, 3u}, {false, 2u}}) {
       const std::string dir = test::temp_dir("one_pass");
-      auto one = threads > 1 ? prepare_with_head_start(text, threads, dir) : test::prepare_case(text, threads, dir);
+      auto one = threads > 1 ? test::prepare_case_on(std::make_unique<HeadStartTasks>(threads), text, dir)
+                             : test::prepare_case(text, threads, dir);
       one->sim->fuse_steps = fuse;
       one->sim->execute(one->script, nullptr);
       const long long steps = one->sim->steps_run();

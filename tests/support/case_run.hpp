@@ -19,21 +19,30 @@ struct CaseRun {
   World& world() { return sim->world(); }
 };
 
-// Reads `text` as a case file named `name` and builds the engine with `threads` threads,
-// without executing anything. Observers write to `out_dir`.
-inline std::unique_ptr<CaseRun> prepare_case(const std::string& text, unsigned threads = 1,
-                                             const std::string& out_dir = ".", const Variables& vars = {},
-                                             const std::string& name = "test.case") {
+// Reads `text` as a case file named `name` and builds the engine on `tasks`, without executing
+// anything. Observers write to `out_dir`.
+inline std::unique_ptr<CaseRun> prepare_case_on(std::unique_ptr<TaskSystem> tasks, const std::string& text,
+                                                const std::string& out_dir = ".", const Variables& vars = {},
+                                                const std::string& name = "test.case") {
   auto run = std::make_unique<CaseRun>();
   register_builtin_plugins(run->registry);
   run->script = read_case_text(text, name, vars, run->registry);
-  if (threads == 1) run->tasks = std::make_unique<SerialTaskSystem>();
-  else run->tasks = std::make_unique<ThreadPoolTaskSystem>(threads);
+  run->tasks = std::move(tasks);
   run->sim = std::make_unique<Simulation>(run->registry, *run->tasks);
   run->sim->warn = [](const std::string&) {};
   run->sim->inform = [](const std::string&) {};
   run->world().output_dir = out_dir;
   return run;
+}
+
+// The same with `threads` threads: the serial task system for 1, a thread pool for more.
+inline std::unique_ptr<CaseRun> prepare_case(const std::string& text, unsigned threads = 1,
+                                             const std::string& out_dir = ".", const Variables& vars = {},
+                                             const std::string& name = "test.case") {
+  std::unique_ptr<TaskSystem> tasks;
+  if (threads == 1) tasks = std::make_unique<SerialTaskSystem>();
+  else tasks = std::make_unique<ThreadPoolTaskSystem>(threads);
+  return prepare_case_on(std::move(tasks), text, out_dir, vars, name);
 }
 
 // The same, then executes every command (so a text ending in `run N` has run).
