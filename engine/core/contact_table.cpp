@@ -130,27 +130,23 @@ void ContactTable::remap(const std::vector<std::uint32_t>& old_to_new) {
 void ContactTable::index_bodies(std::size_t body_count) {
   if (indexed_bodies_ == body_count) return;  // no pair came or went since the last index
   indexed_bodies_ = body_count;
-  offsets_.assign(body_count + 1, 0);
   // From the keys, not the records: the engine builds the index while the records are being
   // carried over (the same pass, another worker).
+  as_j_offsets_.assign(body_count + 1, 0);
   owned_.assign(body_count + 1, 0);
   for (const Pair& p : keys_) {
-    ++offsets_[p.i + 1];
-    ++offsets_[p.j + 1];
+    ++as_j_offsets_[p.j + 1];
     ++owned_[p.i + 1];
   }
   for (std::size_t b = 0; b < body_count; ++b) {
-    offsets_[b + 1] += offsets_[b];
+    as_j_offsets_[b + 1] += as_j_offsets_[b];
     owned_[b + 1] += owned_[b];
   }
-  by_body_.resize(offsets_[body_count]);
+  as_j_.resize(as_j_offsets_[body_count]);
   // Filling in record order keeps each body's list in canonical order.
   std::vector<std::uint32_t>& fill = fill_;
-  fill.assign(offsets_.begin(), offsets_.end() - 1);
-  for (std::uint32_t k = 0; k < keys_.size(); ++k) {
-    by_body_[fill[keys_[k].i]++] = {k, -1};
-    by_body_[fill[keys_[k].j]++] = {k, +1};
-  }
+  fill.assign(as_j_offsets_.begin(), as_j_offsets_.end() - 1);
+  for (std::uint32_t k = 0; k < keys_.size(); ++k) as_j_[fill[keys_[k].j]++] = k;
 }
 
 }  // namespace polydem

@@ -90,18 +90,18 @@ class ContactTable {
   std::vector<ContactLoad>& loads() { return loads_; }
   const std::vector<ContactLoad>& loads() const { return loads_; }
 
-  // Each body's contacts in canonical order, as (contact index, +1 if the body is j / -1 if i).
-  // Rebuilt by index_bodies after update, so per-body sums need no locks.
-  struct BodyContact {
-    std::uint32_t contact;
-    std::int32_t sign;
-  };
-  // Needs only the pair set, so it may run while carry_over fills the records.
+  // Each body's contacts, in canonical order, come in two runs: first the records in which it
+  // is j (with bodies before it), listed by the index below, then those in which it is i (with
+  // bodies after it), the records [records_from(b), records_from(b + 1)) themselves, which need
+  // no list. A sum over them needs no locks. Half the index a list of both would be, and a
+  // third of its bytes (4 against 2 x 8 a record): the sums read it every step.
+  // Rebuilt by index_bodies after the pair set changed; needs only the pair set, so it may run
+  // while carry_over fills the records.
   void index_bodies(std::size_t body_count);
   // Pointer arithmetic on data(), not &v[k]: the last body's end is one past the last element,
   // and with no contacts at all the vector is empty, where v[k] is undefined (UBSan found both).
-  const BodyContact* body_begin(std::size_t body) const { return by_body_.data() + offsets_[body]; }
-  const BodyContact* body_end(std::size_t body) const { return by_body_.data() + offsets_[body + 1]; }
+  const std::uint32_t* as_j_begin(std::size_t body) const { return as_j_.data() + as_j_offsets_[body]; }
+  const std::uint32_t* as_j_end(std::size_t body) const { return as_j_.data() + as_j_offsets_[body + 1]; }
   // The first record whose i is `body` or more (records are sorted by i): the records [from(b),
   // from(b + 1)) are those body b has with bodies after it. Indexed with the bodies, for any
   // body up to and including body_count.
@@ -114,8 +114,8 @@ class ContactTable {
   std::vector<ContactLoad> loads_;
   PairList keys_;  // (i, j) of records_, in the same order: the cheap "did anything change?"
   PairList old_keys_;  // keys of spare_ while a staged update is carried over
-  std::vector<std::uint32_t> offsets_, fill_, owned_;
-  std::vector<BodyContact> by_body_;
+  std::vector<std::uint32_t> as_j_offsets_, fill_, owned_;
+  std::vector<std::uint32_t> as_j_;  // per body, the records it is j in, in record order
   // The per-body index matches records_ for this many bodies; SIZE_MAX when it must be rebuilt.
   std::size_t indexed_bodies_ = static_cast<std::size_t>(-1);
   std::uint64_t key_version_ = 0;

@@ -141,14 +141,15 @@ void OrderedPass::run_segment(const Job& job, std::size_t k) {
 
 bool OrderedPass::ready(const ContactTable& table, std::size_t k, std::size_t b0, std::size_t b1) {
   if (k == 0) return true;
-  // A body's contacts are listed in record order, so those in earlier segments come first.
+  // A body's records with bodies before it are listed in record order, so those in earlier
+  // segments come first.
   const std::size_t own = record_split_[k];
   // The previous segment's records past its first block: what its tail should hold next time.
   const std::size_t past_first = table.records_from(std::min(cut_->split[k - 1] + kBodyGrain, cut_->split[k]));
   bool all = true;
   for (std::size_t b = b0; b < b1; ++b)
-    for (auto* bc = table.body_begin(b); bc != table.body_end(b) && bc->contact < own; ++bc) {
-      const std::size_t r = bc->contact;
+    for (const std::uint32_t* rec = table.as_j_begin(b); rec != table.as_j_end(b) && *rec < own; ++rec) {
+      const std::size_t r = *rec;
       std::size_t e = k - 1;
       while (r < record_split_[e]) --e;
       if (e == k - 1 && r >= past_first) cut_->needed[e] = std::min(cut_->needed[e], r);

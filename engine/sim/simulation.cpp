@@ -393,22 +393,23 @@ void Simulation::sum_range(std::size_t begin, std::size_t end) {
   const ContactTable& table = world_.contacts;
   const std::vector<ContactLoad>& loads = table.loads();
   const Vec2 g = world_.gravity;
-  // Each body's sum in its contacts' canonical order, whichever thread makes it; the corrector
-  // then moves the block's bodies while their sums are in cache, in the same pass. Contacts apart
-  // add a load of +0, which leaves every sum's bits as skipping them would (a sum that starts at
-  // +0 is never -0).
+  // Each body's sum in its contacts' canonical order, whichever thread makes it: the records it
+  // is j in (with bodies before it), then those it is i in, which follow them in the table. The
+  // corrector then moves the block's bodies while their sums are in cache, in the same pass.
+  // Contacts apart add a load of +0, which leaves every sum's bits as skipping them would (a sum
+  // that starts at +0 is never -0).
   for (std::size_t i = begin; i < end; ++i) {
     Vec2 f(0, 0);
     double t = 0;
-    for (auto* bc = table.body_begin(i); bc != table.body_end(i); ++bc) {
-      const ContactLoad& c = loads[bc->contact];
-      if (bc->sign > 0) {
-        f += c.force;
-        t += c.torque_j;
-      } else {
-        f -= c.force;
-        t += c.torque_i;
-      }
+    for (const std::uint32_t* k = table.as_j_begin(i); k != table.as_j_end(i); ++k) {
+      const ContactLoad& c = loads[*k];
+      f += c.force;
+      t += c.torque_j;
+    }
+    for (std::size_t k = table.records_from(i), last = table.records_from(i + 1); k < last; ++k) {
+      const ContactLoad& c = loads[k];
+      f -= c.force;
+      t += c.torque_i;
     }
     if (!b.fixed(i)) f += b.mass[i] * g;
     b.force[i] = f;

@@ -108,24 +108,27 @@ TEST(ContactTable, SameFirstBodyDifferentSecond) {
   expect_fresh(r[2]);
 }
 
+// A body's contacts in canonical order, as (record, +1 if the body is j / -1 if i): the index's
+// records it is j in, then the records from records_from(b) on.
+std::vector<std::pair<std::uint32_t, int>> contacts_of(const ContactTable& t, std::uint32_t b) {
+  std::vector<std::pair<std::uint32_t, int>> got;
+  for (const std::uint32_t* k = t.as_j_begin(b); k != t.as_j_end(b); ++k) got.push_back({*k, +1});
+  for (std::size_t k = t.records_from(b); k < t.records_from(b + 1); ++k)
+    got.push_back({static_cast<std::uint32_t>(k), -1});
+  return got;
+}
+
 TEST(ContactTable, IndexBodiesCanonicalOrderAndSigns) {
   ContactTable t;
   t.update(pairs({{0, 1}, {0, 2}, {1, 2}, {1, 4}, {2, 3}}));
   t.index_bodies(6);  // body 5 has no contacts
-  using BC = ContactTable::BodyContact;
-  auto list = [&](std::size_t b) { return std::vector<BC>(t.body_begin(b), t.body_end(b)); };
-  auto same = [](const std::vector<BC>& got, const std::vector<std::pair<std::uint32_t, int>>& want) {
-    if (got.size() != want.size()) return false;
-    for (std::size_t k = 0; k < got.size(); ++k)
-      if (got[k].contact != want[k].first || got[k].sign != want[k].second) return false;
-    return true;
-  };
-  EXPECT_TRUE(same(list(0), {{0, -1}, {1, -1}}));
-  EXPECT_TRUE(same(list(1), {{0, +1}, {2, -1}, {3, -1}}));
-  EXPECT_TRUE(same(list(2), {{1, +1}, {2, +1}, {4, -1}}));
-  EXPECT_TRUE(same(list(3), {{4, +1}}));
-  EXPECT_TRUE(same(list(4), {{3, +1}}));
-  EXPECT_TRUE(list(5).empty());
+  using List = std::vector<std::pair<std::uint32_t, int>>;
+  EXPECT_EQ(contacts_of(t, 0), (List{{0, -1}, {1, -1}}));
+  EXPECT_EQ(contacts_of(t, 1), (List{{0, +1}, {2, -1}, {3, -1}}));
+  EXPECT_EQ(contacts_of(t, 2), (List{{1, +1}, {2, +1}, {4, -1}}));
+  EXPECT_EQ(contacts_of(t, 3), (List{{4, +1}}));
+  EXPECT_EQ(contacts_of(t, 4), (List{{3, +1}}));
+  EXPECT_TRUE(contacts_of(t, 5).empty());
   // The records each body has with bodies after it: from the first whose i is that body.
   const std::size_t from[] = {0, 2, 4, 5, 5, 5, 5};
   for (std::size_t b = 0; b <= 6; ++b) EXPECT_EQ(t.records_from(b), from[b]) << "body " << b;
@@ -138,12 +141,10 @@ TEST(ContactTable, IndexBodiesAfterShrinking) {
   t.index_bodies(3);
   t.update(pairs({{1, 2}}));
   t.index_bodies(3);
-  EXPECT_EQ(t.body_begin(0), t.body_end(0));
-  ASSERT_EQ(t.body_end(1) - t.body_begin(1), 1);
-  EXPECT_EQ(t.body_begin(1)->contact, 0u);
-  EXPECT_EQ(t.body_begin(1)->sign, -1);
-  ASSERT_EQ(t.body_end(2) - t.body_begin(2), 1);
-  EXPECT_EQ(t.body_begin(2)->sign, +1);
+  using List = std::vector<std::pair<std::uint32_t, int>>;
+  EXPECT_TRUE(contacts_of(t, 0).empty());
+  EXPECT_EQ(contacts_of(t, 1), (List{{0, -1}}));
+  EXPECT_EQ(contacts_of(t, 2), (List{{0, +1}}));
 }
 
 // A reorder of the bodies (ParticleStore::permute's map): every record keeps its history as
@@ -203,8 +204,8 @@ TEST(ContactTable, RemapWithAPermutationTurnsRecordsRound) {
   }
   // (0,1) -> (3,0) and (0,3) -> (3,1) turned round; (1,2) -> (0,2) and (2,3) -> (2,1): one each.
   t.index_bodies(4);
-  EXPECT_EQ(t.body_end(0) - t.body_begin(0), 2);
-  EXPECT_EQ(t.body_end(3) - t.body_begin(3), 2);
+  EXPECT_EQ(contacts_of(t, 0).size(), 2u);
+  EXPECT_EQ(contacts_of(t, 3).size(), 2u);
   EXPECT_EQ(t.records_from(1), 2u);
 }
 
@@ -271,9 +272,7 @@ TEST(ContactTable, RandomUpdatesMatchAMapModel) {
         if (t.records()[m].i == b) expected.push_back({m, -1});
         if (t.records()[m].j == b) expected.push_back({m, +1});
       }
-      std::vector<std::pair<std::uint32_t, int>> got;
-      for (auto* bc = t.body_begin(b); bc != t.body_end(b); ++bc) got.push_back({bc->contact, bc->sign});
-      ASSERT_EQ(got, expected) << "round " << round << " body " << b;
+      ASSERT_EQ(contacts_of(t, b), expected) << "round " << round << " body " << b;
     }
   }
   EXPECT_GT(next_stamp, 1000);  // the rounds really carried history
