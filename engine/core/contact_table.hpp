@@ -93,8 +93,8 @@ class ContactTable {
   // Each body's contacts, in canonical order, come in two runs: first the records in which it
   // is j (with bodies before it), listed by the index below, then those in which it is i (with
   // bodies after it), the records [records_from(b), records_from(b + 1)) themselves, which need
-  // no list. A sum over them needs no locks. Half the index a list of both would be, and a
-  // third of its bytes (4 against 2 x 8 a record): the sums read it every step.
+  // no list. A sum over them needs no locks. Half the entries a list of both would hold, and a
+  // quarter of their bytes (4 against 2 x 8 a record): the sums read them every step.
   // Rebuilt by index_bodies after the pair set changed; needs only the pair set, so it may run
   // while carry_over fills the records.
   void index_bodies(std::size_t body_count);
