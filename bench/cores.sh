@@ -24,8 +24,12 @@ cores=$(nproc)
 out=bench/results/cores-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv
 work=$(mktemp -d /tmp/polydem-cores.XXXXXX)
 trap 'rm -rf "$work"' EXIT
+[ -x "$polydem" ] || { echo "cores.sh: $polydem: no such program (build first, or pass its path)" >&2; exit 1; }
 echo "cores: warming up $n ${shape}s" >&2
-"$polydem" bench --shape "$shape" --particles "$n" --steps 1 --repeat 1 --save "$work/packing" > /dev/null 2>&1
+if ! "$polydem" bench --shape "$shape" --particles "$n" --steps 1 --repeat 1 --save "$work/packing" > /dev/null 2> "$work/warmup.err"; then
+  cat "$work/warmup.err" >&2
+  exit 1
+fi
 # rate THREADS [PREFIX...]: the median of 3 repetitions of 3000 steps, every step shared (no
 # switch to one thread), run under PREFIX (taskset).
 rate() {
