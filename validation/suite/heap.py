@@ -21,6 +21,7 @@ from .runner import run_everywhere
 
 GRID = [round(-1.2 + 0.05 * k, 10) for k in range(49)]  # x / R
 BIN = 0.02  # m: two mean diameters, as the case's probe
+AGITATION = 1e-4  # at rest: the median particle's kinetic energy below this many m g d (agitation())
 
 
 def scaled_variables(particles, seed):
@@ -40,15 +41,41 @@ def measure(run_dir, model):
     floor = [(r["x"], r["fn"]) for r in read_csv(run_dir / "out" / "floor.csv")]
     wall = next(w for w in model["walls"] if w["name"] == "floor")
     x, p = bin_floor_contacts(floor, wall["extent"][0], wall["extent"][1], BIN)
-    particles = [(r["x"], r["y"], r["radius"]) for r in read_csv(run_dir / "out" / "final.csv")]
+    final = read_csv(run_dir / "out" / "final.csv")
+    particles = [(r["x"], r["y"], r["radius"]) for r in final]
     shape = heap_shape(particles, BIN)
-    weight = -model["gravity"][1] * sum(pm["mass"] for pm in model["particles"]
-                                        if pm["id"] in {int(r["id"]) for r in read_csv(run_dir / "out" / "final.csv")})
+    mass = {pm["id"]: pm["mass"] for pm in model["particles"]}
+    strays = sorted(int(r["id"]) for r in final if int(r["id"]) not in mass)
+    if strays:
+        raise ValueError(f"{run_dir / 'out' / 'final.csv'}: particle ids not in the model: {strays[:5]}")
+    g = -model["gravity"][1]
+    weight = g * sum(mass[int(r["id"])] for r in final)
     ps = smooth(p, 1)
     peak = max(ps)
     u = [(xk - shape["centre"]) / shape["half_width"] for xk in x]
     return {"x": x, "p": p, "profile": resample(u, [v / peak for v in ps], GRID), "shape": shape,
-            "floor_force": sum(fn for _, fn in floor), "weight": weight, "remaining": len(particles)}
+            "floor_force": sum(fn for _, fn in floor), "weight": weight, "remaining": len(particles),
+            "agitation": agitation(final, g), "rolling": rolling(final)}
+
+
+def agitation(final, g):
+    """The median over the particles left of their translational kinetic energy over m g d (d
+    the mean diameter), v^2 / (2 g d): the second half of the rest check. The floor can carry
+    the weight at an instant while the heap still moves as a whole (a slump, a sway through its
+    balance); its median particle cannot also be still then. A median, not a mean: discs
+    without rolling resistance keep rolling down the flanks and along the floor at several
+    cm/s (in the 300-disc heaps of the quick suite, 25-98 of the 263-286 particles left after
+    5 s of rest, in every code), while the bulk is at rest. 1e-4 is a median speed of 0.44 cm/s
+    for 1 cm discs; the quick suite's runs had 4e-10 to 2e-5 (2026-12-20)."""
+    if not final:
+        return float("nan")
+    d = sum(2 * r["radius"] for r in final) / len(final)
+    return statistics.median((r["vx"] ** 2 + r["vy"] ** 2) / (2 * g * d) for r in final)
+
+
+def rolling(final, speed=0.01):
+    """How many of the particles left still move faster than `speed` (m/s): the rollers."""
+    return sum(math.hypot(r["vx"], r["vy"]) > speed for r in final)
 
 
 def envelope(values):
@@ -117,6 +144,9 @@ def checks(per_code, polydem_dirs, models, case, tolerance):
         worst = max(abs(m["floor_force"] / m["weight"] - 1) for m in runs)
         results.append({"case": case, "code": code, "metric": "floor_force_over_weight_worst", "value": worst,
                         "reference": 0.0, "tolerance": tolerance, "pass": bool(worst <= tolerance)})
+        worst = max(m["agitation"] for m in runs)
+        results.append({"case": case, "code": code, "metric": "median_kinetic_energy_over_mgd_worst", "value": worst,
+                        "reference": 0.0, "tolerance": AGITATION, "pass": bool(worst <= AGITATION)})
     worst = 0.0
     for run_dir, model in zip(polydem_dirs, models):
         probe = read_csv(run_dir / "raw" / "base_pressure.csv")
@@ -195,14 +225,15 @@ def write_profiles(out, per_code, name):
 
 def findings(per_code, case):
     lines = [f"### {case}: heap shape, mean +- standard deviation over seeds", "",
-             "| code | seeds | height H (m) | half-width R (m) | angle of repose (deg) | particles left | floor force / weight |",
-             "|---|---|---|---|---|---|---|"]
+             "| code | seeds | height H (m) | half-width R (m) | angle of repose (deg) | particles left | floor force / weight | median kinetic energy / m g d | moving > 1 cm/s |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for code, runs in per_code.items():
         def ms(key, f=lambda m, key=None: m["shape"][key]):
             v = [f(m, key) for m in runs]
             return f"{statistics.mean(v):.4g} +- {statistics.stdev(v) if len(v) > 1 else 0:.2g}"
         lines.append(f"| {code} | {len(runs)} | {ms('height')} | {ms('half_width')} | {ms('angle_deg')} | "
-                     f"{ms('remaining', lambda m, k: m[k])} | {ms('ratio', lambda m, k: m['floor_force'] / m['weight'])} |")
+                     f"{ms('remaining', lambda m, k: m[k])} | {ms('ratio', lambda m, k: m['floor_force'] / m['weight'])} | "
+                     f"{ms('agitation', lambda m, k: m[k])} | {ms('rolling', lambda m, k: m[k])} |")
     return "\n".join(lines)
 
 

@@ -38,8 +38,8 @@ def convert(directory):
     write_csv(out / "trajectory.csv", ["step", "id", "x", "y", "vx", "vy", "omega"], rows)
     # Final particles, with the radius of the equal-area disc (what the disc codes ran).
     import math
-    write_csv(out / "final.csv", ["id", "x", "y", "radius"],
-              [(int(p["id"]) + 1, p["x"], p["y"], math.sqrt(p["area"] / math.pi)) for p in final_rows])
+    write_csv(out / "final.csv", ["id", "x", "y", "radius", "vx", "vy"],
+              [(int(p["id"]) + 1, p["x"], p["y"], math.sqrt(p["area"] / math.pi), p["vx"], p["vy"]) for p in final_rows])
     # Floor contacts: contacts with the floor body (id -1); the force the floor receives,
     # pressing down positive. contacts.csv gives the force on body j.
     floor = []

@@ -529,11 +529,11 @@ def read_results(directory: pathlib.Path) -> None:
         for r in rows:
             pid, vals = state(cols, r)
             # the model radius (LAMMPS holds the same number for discs, printed rounded)
-            final.append((pid, vals[0], vals[1], repr(meta["radius"][pid])))
+            final.append((pid, vals[0], vals[1], repr(meta["radius"][pid]), vals[2], vals[3]))
     final.sort()
     with open(out / "final.csv", "w", newline="") as fh:
         wr = csv.writer(fh)
-        wr.writerow(["id", "x", "y", "radius"])
+        wr.writerow(["id", "x", "y", "radius", "vx", "vy"])
         wr.writerows(final)
 
     floor = []

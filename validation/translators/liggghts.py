@@ -400,10 +400,10 @@ def read_results(directory: pathlib.Path) -> None:
 
     last = state(steps)
     with open(out / "final.csv", "w") as f:
-        f.write("id,x,y,radius\n")
+        f.write("id,x,y,radius,vx,vy\n")
         for pid in sorted(last):
-            x, y, _, _, _, r = last[pid]
-            f.write(f"{pid},{x!r},{y!r},{r!r}\n")
+            x, y, vx, vy, _, r = last[pid]
+            f.write(f"{pid},{x!r},{y!r},{r!r},{vx!r},{vy!r}\n")
 
     floor = next((w for w in model.get("walls", []) if w.get("name") == "floor"), None)
     with open(out / "floor.csv", "w") as f:

@@ -283,11 +283,11 @@ sample()                                  # the final state (always)
 traj.close()
 
 with open("raw_final.csv", "w") as f:
-    f.write("id,x,y,radius\\n")
+    f.write("id,x,y,radius,vx,vy\\n")
     for b in O.bodies:
         if b is not None and b.id in model_id:
-            f.write("%d,%.17g,%.17g,%.17g\\n" % (model_id[b.id], b.state.pos[0], b.state.pos[1],
-                                                 b.shape.radius))
+            f.write("%d,%.17g,%.17g,%.17g,%.17g,%.17g\\n" % (model_id[b.id], b.state.pos[0], b.state.pos[1],
+                                                           b.shape.radius, b.state.vel[0], b.state.vel[1]))
 
 with open("raw_floor.csv", "w") as f:
     f.write("x,fn\\n")
