@@ -265,7 +265,14 @@ def run_heap(directory, codes, processes, jobs, seeds, particles, polygons):
                 results.append({"case": f"{name}_seed{seed}", "code": code, "metric": "run", "value": None,
                                 "reference": None, "tolerance": None, "pass": False, "error": outcome[code]["error"]})
                 continue
-            per_code.setdefault(code, []).append(measure(run_dir / code, model))
+            try:
+                measured = measure(run_dir / code, model)
+            except ValueError as e:  # the code's files disagree with its model: a failed run, said so
+                outcome[code]["error"] = str(e)
+                results.append({"case": f"{name}_seed{seed}", "code": code, "metric": "run", "value": None,
+                                "reference": None, "tolerance": None, "pass": False, "error": str(e)})
+                continue
+            per_code.setdefault(code, []).append(measured)
         if "polydem" in per_code and "error" not in outcome.get("polydem", {"error": 1}):
             polydem_dirs.append(run_dir / "polydem")
             models.append(model)
