@@ -176,9 +176,13 @@ def pour_mismatch(run_dir, model):
     dt = model["timestep"]
     for r in sorted(read_csv(run_dir / "raw" / "particles.csv"), key=lambda r: r["id"]):
         p = planned.get(int(r["id"]) + 1)
-        # pour_time is the clock when the source placed it, the start of the model's step - 1
-        if p is None or abs(r["radius"] - p["radius"]) > 1e-12 * p["radius"] or \
-                round(r["pour_time"] / dt) + 1 != p["step"]:
+        # pour_time is the clock when the source placed it, the start of the model's step - 1;
+        # a particle placed at the clock's 0 may also be one the source placed before the run,
+        # which the model lists at step 0 (it exists before the first step). The check missed
+        # that only while the first particle drained away: in 1 of 3 seeds of 1000 discs it
+        # stayed, and the run was counted as pouring other particles (2026-12-20).
+        steps = {0, 1} if r["pour_time"] == 0 else {round(r["pour_time"] / dt) + 1}
+        if p is None or abs(r["radius"] - p["radius"]) > 1e-12 * p["radius"] or p["step"] not in steps:
             return int(r["id"]) + 1
     return None
 
