@@ -3,11 +3,12 @@
 # taskset), then shared by all of them, interleaved for R rounds.
 #   bench/cores.sh [POLYDEM] [SHAPE] [N]      defaults: build/polydem, heptagon, 4500
 #   ROUNDS=R bench/cores.sh ...               rounds (default 4)
-# On a virtual machine one core can run 20% slower than the other for minutes (a host thread
-# beside it), and a two-thread figure over a one-thread figure then says as much about the host
-# as about the code. Per round this prints each core's rate alone, the shared rate, and two
-# ratios of them:
-#   shared / core 0         what the performance goals state (one thread runs on core 0);
+# On a virtual machine one core can run a quarter slower than the other for minutes (presumably
+# a host thread beside it), and a two-thread figure over a one-thread figure then says as much
+# about the host as about the code. Per round this prints each core's rate alone, the shared
+# rate, and two ratios of them:
+#   shared / core 0         two threads over one as the performance goals state it, the one
+#                           thread pinned to core 0;
 #   shared / sum of cores   the parallel efficiency against what the cores delivered alone,
 #                           1.0 for perfect sharing whatever the host did to either core.
 # Appends every round to bench/results/cores-<date>-<commit>.csv. 4 rounds of 4500 heptagons
