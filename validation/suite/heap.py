@@ -264,17 +264,15 @@ def run_heap(directory, codes, processes, jobs, seeds, particles, polygons):
         model, outcome = run_everywhere(case, variables, run_dir, codes, processes, 0, jobs, label=f"{name} seed {seed}",
                                         export_case=export_case)
         for code in codes:
+            if "error" not in outcome[code]:
+                try:
+                    measured = measure(run_dir / code, model)
+                except ValueError as e:  # the code's files disagree with its model: a failed run too
+                    outcome[code]["error"] = str(e)
             runs.append({"case": f"{name}_seed{seed}", "code": code, **outcome[code]})
             if "error" in outcome[code]:
                 results.append({"case": f"{name}_seed{seed}", "code": code, "metric": "run", "value": None,
                                 "reference": None, "tolerance": None, "pass": False, "error": outcome[code]["error"]})
-                continue
-            try:
-                measured = measure(run_dir / code, model)
-            except ValueError as e:  # the code's files disagree with its model: a failed run, said so
-                outcome[code]["error"] = str(e)
-                results.append({"case": f"{name}_seed{seed}", "code": code, "metric": "run", "value": None,
-                                "reference": None, "tolerance": None, "pass": False, "error": str(e)})
                 continue
             per_code.setdefault(code, []).append(measured)
         if "polydem" in per_code and "error" not in outcome.get("polydem", {"error": 1}):
