@@ -10,12 +10,34 @@ inline int next(int k, int n) { return k + 1 == n ? 0 : k + 1; }
 // edge of a counter-clockwise polygon.
 inline double side(const Vec2& e0, const Vec2& e1, const Vec2& p) { return cross(e1 - e0, p - e0); }
 
+// Whether point c lies inside or on the polygon p: on the inner side of every edge.
+[[gnu::noinline]] bool inside(const Vec2& c, const PolygonView& p) {
+  for (int e = 0; e < p.count; ++e)
+    if (side(p.corners[e], p.corners[next(e, p.count)], c) < 0) return false;
+  return true;
+}
+
+// Whether c lies inside or on the quadrilateral of p's corners e - 1, e, e + 1 and e + 2: its
+// edge e, the edges on either side, and the diagonal that closes them. By convexity a part of p,
+// and the part where a corner lies that crossed edge e by a step's motion: four tests instead
+// of one per edge (a heptagon's seven). The edges' tests are those inside() makes,
+// so a corner on one of them gets the same verdict; only a corner within rounding of p's corner
+// e - 1 or e + 2 could be judged otherwise, and then the result differs by a rounding error.
+inline bool inside_near_edge(const Vec2& c, const PolygonView& p, int e) {
+  const int n = p.count;
+  const int before = e == 0 ? n - 1 : e - 1, after = next(e, n), beyond = next(after, n);
+  const Vec2 &p0 = p.corners[before], &p1 = p.corners[e], &p2 = p.corners[after], &p3 = p.corners[beyond];
+  return side(p1, p2, c) >= 0 && side(p0, p1, c) >= 0 && side(p2, p3, c) >= 0 && side(p3, p0, c) >= 0;
+}
+
 // Whether corners c[first], c[first + 1], ... (count of them, indices wrapping) all lie inside
-// or on the polygon p.
-bool corners_inside(const Vec2* c, int n, int first, int count, const PolygonView& p) {
+// or on the polygon p, whose edge `near` they crossed: each is tried against the part of p
+// around that edge first (polygons of four corners or more), then against all of p.
+inline bool corners_inside(const Vec2* c, int n, int first, int count, const PolygonView& p, int near) {
+  const bool quick = p.count >= 4;
   for (int s = 0, k = first; s < count; ++s, k = next(k, n)) {
-    for (int e = 0; e < p.count; ++e)
-      if (side(p.corners[e], p.corners[next(e, p.count)], c[k]) < 0) return false;
+    if (quick && inside_near_edge(c[k], p, near)) continue;
+    if (!inside(c[k], p)) return false;
   }
   return true;
 }
@@ -61,8 +83,8 @@ bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const Cros
   if (at.b_in == at.b_out && !(u2 < u1)) return false;
   const int a_arc = (at.a_out - at.a_in + n) % n;  // a's corners a_in + 1 .. a_out, inside b
   const int b_arc = (at.b_in - at.b_out + m) % m;  // b's corners b_out + 1 .. b_in, inside a
-  if (!corners_inside(a.corners, n, next(at.a_in, n), a_arc, b)) return false;
-  if (!corners_inside(b.corners, m, next(at.b_out, m), b_arc, a)) return false;
+  if (!corners_inside(a.corners, n, next(at.a_in, n), a_arc, b, at.b_in)) return false;
+  if (!corners_inside(b.corners, m, next(at.b_out, m), b_arc, a, at.a_out)) return false;
 
   // The overlap polygon S1, a's arc, S2, b's arc, counter-clockwise; moments about S1.
   const Vec2 s1 = a_in0 + t1 * (a_in1 - a_in0);
