@@ -6,6 +6,9 @@ namespace {
 
 inline int next(int k, int n) { return k + 1 == n ? 0 : k + 1; }
 
+// k mod n for 0 <= k < 2n.
+inline int wrap(int k, int n) { return k >= n ? k - n : k; }
+
 // p's side of the line e0 -> e1, times |e1 - e0|: positive to the left, which is inside for an
 // edge of a counter-clockwise polygon.
 inline double side(const Vec2& e0, const Vec2& e1, const Vec2& p) { return cross(e1 - e0, p - e0); }
@@ -81,8 +84,10 @@ bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const Cros
   // rest of the polygon, a deep overlap left to the clip.
   if (at.a_in == at.a_out && !(t1 < t2)) return false;
   if (at.b_in == at.b_out && !(u2 < u1)) return false;
-  const int a_arc = (at.a_out - at.a_in + n) % n;  // a's corners a_in + 1 .. a_out, inside b
-  const int b_arc = (at.b_in - at.b_out + m) % m;  // b's corners b_out + 1 .. b_in, inside a
+  // a's corners a_in + 1 .. a_out lie inside b, b's corners b_out + 1 .. b_in inside a. (The
+  // indices are below the counts: a wrap is one subtraction, not a division.)
+  const int a_arc = wrap(at.a_out - at.a_in + n, n);
+  const int b_arc = wrap(at.b_in - at.b_out + m, m);
   if (!corners_inside(a.corners, n, next(at.a_in, n), a_arc, b, at.b_in)) return false;
   if (!corners_inside(b.corners, m, next(at.b_out, m), b_arc, a, at.a_out)) return false;
 
