@@ -127,6 +127,9 @@ RunOptions parse_run(int argc, char** argv) {
       o.check = true;
     } else if (a == "--quiet" || a == "-q") {
       o.quiet = true;
+    } else if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
     } else if (!a.empty() && a[0] == '-') {
       usage_error("unknown option '" + a + "'");
     } else if (o.case_path.empty()) {
@@ -262,6 +265,10 @@ int run_command(int argc, char** argv) {
 int plugins_command(int argc, char** argv) {
   Registry registry;
   register_builtin_plugins(registry);
+  if (argc == 3 && (argv[2] == std::string("--help") || argv[2] == std::string("-h"))) {
+    std::cout << kUsage;
+    return 0;
+  }
   if (argc > 3) usage_error("'plugins' takes at most one KIND");
   if (argc == 3) {
     for (StageKind kind : kAllStageKinds)

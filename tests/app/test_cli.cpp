@@ -35,6 +35,13 @@ TEST(Cli, HelpAndVersion) {
   EXPECT_NE(r.output.find("--threads"), std::string::npos);
   EXPECT_NE(r.output.find("--checkpoint-every N"), std::string::npos);
   EXPECT_NE(r.output.find("--resume"), std::string::npos);
+  // Each command's own --help too, as a user tries it first: the same text, exit 0, even
+  // with other words around it (a case that does not exist is not read).
+  for (const char* args : {"run --help", "run no-such.case -h", "plugins --help", "bench --help", "export --help"}) {
+    r = polydem(args);
+    EXPECT_EQ(r.status, 0) << args;
+    EXPECT_NE(r.output.find("usage"), std::string::npos) << args;
+  }
   EXPECT_EQ(polydem("--version").status, 0);
   EXPECT_EQ(polydem("").status, 2);
   r = polydem("frobnicate");
