@@ -143,10 +143,9 @@ bool crossing_edges_of(const OverlapPolygon& p, CrossingEdges& at) {
   return true;
 }
 
-OverlapGeometry warm_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
-                                      const Vec2& fallback_direction) {
+OverlapGeometry clipped_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
+                                         const Vec2& fallback_direction) {
   OverlapGeometry g;
-  if (overlap_at_crossings(a, b, at, fallback_direction, g)) return g;
   OverlapPolygon clipped;
   clip_overlap(a, b, clipped);
   if (crossing_edges_of(clipped, at) && overlap_at_crossings(a, b, at, fallback_direction, g)) return g;

@@ -30,8 +30,16 @@ bool crossing_edges_of(const OverlapPolygon& p, CrossingEdges& at);
 
 // The overlap geometry of a and b, as overlap_geometry(clip_overlap(a, b)) gives it: first from
 // the crossings `at` (the warm start); when those no longer hold, by clipping, and `at` is set
-// to the crossings found (kUnknown with no overlap, or more than two crossings).
-OverlapGeometry warm_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
-                                      const Vec2& fallback_direction);
+// to the crossings found (kUnknown with no overlap, or more than two crossings). Inline, with
+// the clip out of line: nearly every call in a packing's step takes the crossings, and a call
+// of its own cost about a tenth of what the kernel does (44 instructions in 490).
+OverlapGeometry clipped_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
+                                         const Vec2& fallback_direction);
+inline OverlapGeometry warm_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
+                                             const Vec2& fallback_direction) {
+  OverlapGeometry g;
+  if (overlap_at_crossings(a, b, at, fallback_direction, g)) return g;
+  return clipped_overlap_geometry(a, b, at, fallback_direction);
+}
 
 }  // namespace polydem

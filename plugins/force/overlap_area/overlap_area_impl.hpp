@@ -65,7 +65,7 @@ inline constexpr bool kWarmStarted<&clip_overlap> = true;
 
 // `crossing`: the pair's warm start, updated (polygon pairs, kWarmStarted clips).
 template <OverlapPolygonFn Clip>
-OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges& crossing) {
+[[gnu::always_inline]] inline OverlapGeometry contact_overlap(const World& w, const Contact& c, CrossingEdges& crossing) {
   const ParticleStore& b = w.bodies;
   // Kinds from the poses and radii from the store, as the narrowphase does (no Shape fetched).
   const bool polygon_i = w.corners.polygon(c.i), polygon_j = w.corners.polygon(c.j);
