@@ -1,10 +1,10 @@
 #include "crossing_overlap.hpp"
 
+#include "corner_index.hpp"
+
 namespace polydem {
 
 namespace {
-
-inline int next(int k, int n) { return k + 1 == n ? 0 : k + 1; }
 
 // k mod n for 0 <= k < 2n.
 inline int wrap(int k, int n) { return k >= n ? k - n : k; }
@@ -16,7 +16,7 @@ inline double side(const Vec2& e0, const Vec2& e1, const Vec2& p) { return cross
 // Whether point c lies inside or on the polygon p: on the inner side of every edge.
 [[gnu::noinline]] bool inside(const Vec2& c, const PolygonView& p) {
   for (int e = 0; e < p.count; ++e)
-    if (side(p.corners[e], p.corners[next(e, p.count)], c) < 0) return false;
+    if (side(p.corners[e], p.corners[next_corner(e, p.count)], c) < 0) return false;
   return true;
 }
 
@@ -28,7 +28,7 @@ inline double side(const Vec2& e0, const Vec2& e1, const Vec2& p) { return cross
 // e - 1 or e + 2 could be judged otherwise, and then the result differs by a rounding error.
 inline bool inside_near_edge(const Vec2& c, const PolygonView& p, int e) {
   const int n = p.count;
-  const int before = e == 0 ? n - 1 : e - 1, after = next(e, n), beyond = next(after, n);
+  const int before = prev_corner(e, n), after = next_corner(e, n), beyond = next_corner(after, n);
   const Vec2 &p0 = p.corners[before], &p1 = p.corners[e], &p2 = p.corners[after], &p3 = p.corners[beyond];
   return side(p1, p2, c) >= 0 && side(p0, p1, c) >= 0 && side(p2, p3, c) >= 0 && side(p3, p0, c) >= 0;
 }
@@ -38,7 +38,7 @@ inline bool inside_near_edge(const Vec2& c, const PolygonView& p, int e) {
 // around that edge first (polygons of four corners or more), then against all of p.
 inline bool corners_inside(const Vec2* c, int n, int first, int count, const PolygonView& p, int near) {
   const bool quick = p.count >= 4;
-  for (int s = 0, k = first; s < count; ++s, k = next(k, n)) {
+  for (int s = 0, k = first; s < count; ++s, k = next_corner(k, n)) {
     if (quick && inside_near_edge(c[k], p, near)) continue;
     if (!inside(c[k], p)) return false;
   }
@@ -71,10 +71,10 @@ bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const Cros
                           const Vec2& fallback_direction, OverlapGeometry& g) {
   const int n = a.count, m = b.count;
   if (at.a_in >= n || at.b_in >= m || at.a_out >= n || at.b_out >= m) return false;
-  const Vec2 &a_in0 = a.corners[at.a_in], &a_in1 = a.corners[next(at.a_in, n)];
-  const Vec2 &b_in0 = b.corners[at.b_in], &b_in1 = b.corners[next(at.b_in, m)];
-  const Vec2 &a_out0 = a.corners[at.a_out], &a_out1 = a.corners[next(at.a_out, n)];
-  const Vec2 &b_out0 = b.corners[at.b_out], &b_out1 = b.corners[next(at.b_out, m)];
+  const Vec2 &a_in0 = a.corners[at.a_in], &a_in1 = a.corners[next_corner(at.a_in, n)];
+  const Vec2 &b_in0 = b.corners[at.b_in], &b_in1 = b.corners[next_corner(at.b_in, m)];
+  const Vec2 &a_out0 = a.corners[at.a_out], &a_out1 = a.corners[next_corner(at.a_out, n)];
+  const Vec2 &b_out0 = b.corners[at.b_out], &b_out1 = b.corners[next_corner(at.b_out, m)];
   double t1, u1, t2, u2;
   // S1: a enters b. S2: a leaves b, which is b entering a there.
   if (!enters(a_in0, a_in1, b_in0, b_in1, t1, u1)) return false;
@@ -88,8 +88,8 @@ bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const Cros
   // indices are below the counts: a wrap is one subtraction, not a division.)
   const int a_arc = wrap(at.a_out - at.a_in + n, n);
   const int b_arc = wrap(at.b_in - at.b_out + m, m);
-  if (!corners_inside(a.corners, n, next(at.a_in, n), a_arc, b, at.b_in)) return false;
-  if (!corners_inside(b.corners, m, next(at.b_out, m), b_arc, a, at.a_out)) return false;
+  if (!corners_inside(a.corners, n, next_corner(at.a_in, n), a_arc, b, at.b_in)) return false;
+  if (!corners_inside(b.corners, m, next_corner(at.b_out, m), b_arc, a, at.a_out)) return false;
 
   // The overlap polygon S1, a's arc, S2, b's arc, counter-clockwise; moments about S1.
   const Vec2 s1 = a_in0 + t1 * (a_in1 - a_in0);
@@ -97,7 +97,7 @@ bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const Cros
   double twice = 0;
   Vec2 moment(0, 0);
   Vec2 p(0, 0);  // S1 - S1
-  for (int s = 0, k = next(at.a_in, n); s < a_arc; ++s, k = next(k, n)) {
+  for (int s = 0, k = next_corner(at.a_in, n); s < a_arc; ++s, k = next_corner(k, n)) {
     const Vec2 q = a.corners[k] - s1;
     add_edge(p, q, twice, moment);
     p = q;
@@ -105,7 +105,7 @@ bool overlap_at_crossings(const PolygonView& a, const PolygonView& b, const Cros
   const Vec2 chord = s2 - s1;
   add_edge(p, chord, twice, moment);
   p = chord;
-  for (int s = 0, k = next(at.b_out, m); s < b_arc; ++s, k = next(k, m)) {
+  for (int s = 0, k = next_corner(at.b_out, m); s < b_arc; ++s, k = next_corner(k, m)) {
     const Vec2 q = b.corners[k] - s1;
     add_edge(p, q, twice, moment);
     p = q;
@@ -134,7 +134,7 @@ bool crossing_edges_of(const OverlapPolygon& p, CrossingEdges& at) {
   }
   if (crossings != 2 || in < 0 || out < 0) return false;
   // Each crossing's edge leaves along one polygon; the one before it arrives along the other.
-  const int before_in = in == 0 ? p.count - 1 : in - 1, before_out = out == 0 ? p.count - 1 : out - 1;
+  const int before_in = prev_corner(in, p.count), before_out = prev_corner(out, p.count);
   if (p.edge_on_a[before_in] || !p.edge_on_a[before_out]) return false;
   at.a_in = p.edge[in];
   at.b_in = p.edge[before_in];

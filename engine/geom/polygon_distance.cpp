@@ -4,11 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "corner_index.hpp"
+
 namespace polydem {
 namespace {
-
-inline int next(int k, int n) { return k + 1 == n ? 0 : k + 1; }
-inline int prev(int k, int n) { return k == 0 ? n - 1 : k - 1; }
 
 // Squared distance from p to the segment [e0, e1], and the nearest point on it. The one kernel
 // both implementations end with, so that equal features give equal bits.
@@ -26,13 +25,13 @@ struct Best {
   // Corner `c` of a against edge (e, e+1) of b.
   void corner_of_a(const PolygonView& a, int c, const PolygonView& b, int e) {
     Vec2 q;
-    const double d2_ = corner_edge(a.corners[c], b.corners[e], b.corners[next(e, b.count)], q);
-    if (d2_ < d2) *this = {d2_, a.corners[c], q, c, (q - b.corners[e]).squaredNorm() <= (q - b.corners[next(e, b.count)]).squaredNorm() ? e : next(e, b.count)};
+    const double d2_ = corner_edge(a.corners[c], b.corners[e], b.corners[next_corner(e, b.count)], q);
+    if (d2_ < d2) *this = {d2_, a.corners[c], q, c, (q - b.corners[e]).squaredNorm() <= (q - b.corners[next_corner(e, b.count)]).squaredNorm() ? e : next_corner(e, b.count)};
   }
   void corner_of_b(const PolygonView& a, int e, const PolygonView& b, int c) {
     Vec2 p;
-    const double d2_ = corner_edge(b.corners[c], a.corners[e], a.corners[next(e, a.count)], p);
-    if (d2_ < d2) *this = {d2_, p, b.corners[c], (p - a.corners[e]).squaredNorm() <= (p - a.corners[next(e, a.count)]).squaredNorm() ? e : next(e, a.count), c};
+    const double d2_ = corner_edge(b.corners[c], a.corners[e], a.corners[next_corner(e, a.count)], p);
+    if (d2_ < d2) *this = {d2_, p, b.corners[c], (p - a.corners[e]).squaredNorm() <= (p - a.corners[next_corner(e, a.count)]).squaredNorm() ? e : next_corner(e, a.count), c};
   }
 };
 
@@ -52,15 +51,15 @@ int support(const PolygonView& p, const Vec2& d, int from) {
   int k = from;
   double best = d.dot(p.corners[k]);
   for (;;) {
-    const double up = d.dot(p.corners[next(k, p.count)]);
+    const double up = d.dot(p.corners[next_corner(k, p.count)]);
     if (up > best) {
-      k = next(k, p.count);
+      k = next_corner(k, p.count);
       best = up;
       continue;
     }
-    const double down = d.dot(p.corners[prev(k, p.count)]);
+    const double down = d.dot(p.corners[prev_corner(k, p.count)]);
     if (down > best) {
-      k = prev(k, p.count);
+      k = prev_corner(k, p.count);
       best = down;
       continue;
     }
@@ -98,7 +97,7 @@ bool polygons_overlap(const PolygonView& a, const PolygonView& b) {
   auto separates = [](const PolygonView& p, const PolygonView& q) {
     for (int k = 0; k < p.count; ++k) {
       const Vec2& e0 = p.corners[k];
-      const Vec2 d = p.corners[next(k, p.count)] - e0;
+      const Vec2 d = p.corners[next_corner(k, p.count)] - e0;
       const Vec2 n(d.y(), -d.x());
       bool all_beyond = true;
       for (int j = 0; j < q.count && all_beyond; ++j) all_beyond = n.dot(q.corners[j] - e0) >= 0;
@@ -204,9 +203,9 @@ PolygonDistance closest_feature_distance(const PolygonView& a, const PolygonView
   for (int k = 0; k < count; ++k) {
     for (int m = 0; m < count; ++m) {
       best.corner_of_a(a, s[k].ia, b, s[m].ib);
-      best.corner_of_a(a, s[k].ia, b, prev(s[m].ib, b.count));
+      best.corner_of_a(a, s[k].ia, b, prev_corner(s[m].ib, b.count));
       best.corner_of_b(a, s[m].ia, b, s[k].ib);
-      best.corner_of_b(a, prev(s[m].ia, a.count), b, s[k].ib);
+      best.corner_of_b(a, prev_corner(s[m].ia, a.count), b, s[k].ib);
     }
   }
   return finish(best);
