@@ -263,12 +263,12 @@ int run_command(int argc, char** argv) {
 }
 
 int plugins_command(int argc, char** argv) {
-  Registry registry;
-  register_builtin_plugins(registry);
   if (argc == 3 && (argv[2] == std::string("--help") || argv[2] == std::string("-h"))) {
     std::cout << kUsage;
     return 0;
   }
+  Registry registry;
+  register_builtin_plugins(registry);
   if (argc > 3) usage_error("'plugins' takes at most one KIND");
   if (argc == 3) {
     for (StageKind kind : kAllStageKinds)
