@@ -3,11 +3,16 @@
 # `polydem bench` (dense settled packing, 67 rows deep from 4500 up, warmed up once and saved).
 #   bench/sweep.sh [POLYDEM] [N ...]      defaults: build/polydem, 1000 4500 16000 64000
 #   ROUNDS=R bench/sweep.sh ...           rounds (default 3)
+#   PIN=C bench/sweep.sh ...              the core one-thread runs are pinned to (default 0;
+#                                         PIN=none leaves them to the scheduler)
 # This machine's speed drifts by up to 1.5x between spells of minutes, so the configurations
 # are interleaved: every round times each (shape, N, threads) once, 3 repetitions of 1000 steps,
 # and a configuration's figure is the median over the rounds of each round's median. The ratios
 # the goals are stated in (two threads over one, the cost per particle-step from 1k to 64k)
-# thus compare runs made minutes apart, not a sweep's start with its end.
+# thus compare runs made minutes apart, not a sweep's start with its end. One-thread runs are
+# pinned to one core (taskset), since this virtual machine's two cores can run a quarter apart
+# for minutes (bench/cores.sh): the cost ratio between sizes then compares runs on one core, and
+# two threads over one is the shared rate over that core's, as cores.sh states it.
 # Appends to bench/results/sweep-<date>-<commit>.csv with the peak resident memory per particle,
 # the machine's core count and CPU, and prints those ratios. The best repetition's stage table
 # of every run goes to stderr. 3 rounds and the warm-ups took 19 minutes on 2 cores (2026-12-14,
@@ -19,6 +24,15 @@ shift || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(1000 4500 16000 64000)
 rounds=${ROUNDS:-3}
+pin=${PIN:-0}
+pin_prefix=()
+if [ "$pin" != none ]; then
+  command -v taskset > /dev/null || { echo "sweep.sh: PIN needs taskset (Debian package util-linux), or PIN=none" >&2; exit 1; }
+  [[ "$pin" =~ ^[0-9]+$ ]] && [ "$pin" -lt "$(nproc)" ] ||
+    { echo "sweep.sh: PIN=$pin: not a core of this machine (0 to $(($(nproc) - 1)), or none)" >&2; exit 1; }
+  pin_prefix=(taskset -c "$pin")
+fi
+[ -x "$polydem" ] || { echo "sweep.sh: $polydem: no such program (build first, or pass its path)" >&2; exit 1; }
 # One file per date and commit, so that a file's rows all come from one build.
 out=bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv
 work=$(mktemp -d /tmp/polydem-sweep.XXXXXX)
@@ -36,15 +50,17 @@ for round in $(seq "$rounds"); do
       for threads in 1 2; do
         echo "sweep: round $round of $rounds, $n ${shape}s, $threads thread(s)" >&2
         # One JSON object per line, for the summary below.
-        "$polydem" bench --from "$work/$shape-$n" --threads "$threads" --steps 1000 --repeat 3 |
+        prefix=()
+        [ "$threads" -eq 1 ] && prefix=("${pin_prefix[@]}")
+        "${prefix[@]}" "$polydem" bench --from "$work/$shape-$n" --threads "$threads" --steps 1000 --repeat 3 |
           /usr/bin/python3 -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' >> "$work/runs.jsonl"
       done
     done
   done
 done
-/usr/bin/python3 - "$work/runs.jsonl" "$out" "$rounds" <<'EOF'
+/usr/bin/python3 - "$work/runs.jsonl" "$out" "$rounds" "$pin" <<'EOF'
 import collections, csv, json, os, statistics, sys
-runs_path, out_path, rounds = sys.argv[1], sys.argv[2], int(sys.argv[3])
+runs_path, out_path, rounds, pin = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
 runs = collections.defaultdict(list)
 order = []
 for line in open(runs_path):
@@ -53,7 +69,7 @@ for line in open(runs_path):
     if key not in runs: order.append(key)
     runs[key].append(j)
 fields = ["shape", "particles", "threads", "steps", "rounds", "contacts_per_particle", "particle_steps_per_second",
-          "best_particle_steps_per_second", "peak_bytes_per_particle", "cores", "cpu"]
+          "best_particle_steps_per_second", "peak_bytes_per_particle", "cores", "cpu", "pinned_to"]
 new_file = not os.path.exists(out_path)
 rate = {}
 with open(out_path, "a", newline="") as f:
@@ -65,7 +81,8 @@ with open(out_path, "a", newline="") as f:
         first = js[0]
         row = [first["shape"], first["particles"], first["threads"], first["steps"], len(js),
                first["contacts_per_particle"], rate[key], max(j["best_particle_steps_per_second"] for j in js),
-               max(j["peak_bytes_per_particle"] for j in js), first["cores"], first["cpu"]]
+               max(j["peak_bytes_per_particle"] for j in js), first["cores"], first["cpu"],
+               pin if first["threads"] == 1 else "none"]
         w.writerow(row)
         print(",".join(str(x) for x in row))
 print(f"\nsweep: {out_path}, medians of {rounds} interleaved rounds (M particle-steps/s)")
