@@ -9,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,11 +109,16 @@ bool wait_for_checkpoint(const RunDir& run, pid_t pid) {
 
 TEST(ResumeCli, SigkillAtARandomMomentThenResumeEndsAsTheUninterruptedRun) {
   const RunDir reference("resume-reference");
+  const auto begun = std::chrono::steady_clock::now();
   ASSERT_EQ(reference.polydem("-var steps 40000 --threads 1").status, 0);
+  // The kill lands anywhere in the first two fifths of a run as long as the reference's: the
+  // whole run takes well under a second here, and a fixed range of delays outlasted it.
+  const auto run_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - begun);
+  const int latest_ms = static_cast<int>(std::min<std::int64_t>(400, run_ms.count() * 2 / 5));
   std::random_device entropy;
   for (const auto& [killed_threads, resumed_threads] : {std::pair{1, 2}, std::pair{2, 1}}) {
     const RunDir run("resume-killed");
-    const int delay_ms = std::uniform_int_distribution<int>(0, 400)(entropy);
+    const int delay_ms = std::uniform_int_distribution<int>(0, latest_ms)(entropy);
     SCOPED_TRACE("killed on " + std::to_string(killed_threads) + " threads " + std::to_string(delay_ms) +
                  " ms after its first checkpoint, resumed on " + std::to_string(resumed_threads));
     const pid_t pid = start(run, "-var steps 40000 --threads " + std::to_string(killed_threads), run.dir + "/log");
