@@ -66,11 +66,14 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
     Vec2* out = corners_.data() + offset_[i];
     const Vec2* local = local_.data() + offset_[i];
     const std::size_t n = offset_[i + 1] - offset_[i];
-    for (std::size_t k = 0; k < n; ++k) out[k] = x + rotate(local[k], c, s);
-    Box box{out[0], out[0]};
+    // The box grows with each corner as it is posed, while the corner is in a register.
+    Box box{x + rotate(local[0], c, s), Vec2()};
+    box.hi = out[0] = box.lo;
     for (std::size_t k = 1; k < n; ++k) {
-      box.lo = box.lo.cwiseMin(out[k]);
-      box.hi = box.hi.cwiseMax(out[k]);
+      const Vec2 corner = x + rotate(local[k], c, s);
+      out[k] = corner;
+      box.lo = box.lo.cwiseMin(corner);
+      box.hi = box.hi.cwiseMax(corner);
     }
     boxes_[i] = box;
   }

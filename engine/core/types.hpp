@@ -26,8 +26,12 @@ struct CrossingEdges {
   std::uint8_t a_in = kUnknown, b_in = kUnknown, a_out = kUnknown, b_out = kUnknown;
 };
 
+// v turned by the angle whose cosine and sine are given: v.x times the first column of the
+// rotation plus v.y times the second, which is two packed products and a packed sum (the rows
+// written out took shuffles and a blend besides). The same bits as the rows: c x + (-s) y is
+// c x - s y, since a negation and adding a negated number are exact.
 inline Vec2 rotate(const Vec2& v, double cos_a, double sin_a) {
-  return Vec2(cos_a * v.x() - sin_a * v.y(), sin_a * v.x() + cos_a * v.y());
+  return v.x() * Vec2(cos_a, sin_a) + v.y() * Vec2(-sin_a, cos_a);
 }
 
 }  // namespace polydem
