@@ -25,6 +25,19 @@ find_package(Threads REQUIRED)
 # Bit-identical results for any thread count also need the compiler not to fuse a*b+c
 # differently in different inlining contexts (ARCHITECTURE.md section 3).
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+# Vector instructions: sse2, x86-64's baseline, runs on any x86-64 machine; avx2 (Haswell, Zen and
+# later) lets the compiler use three-operand instructions and ran 4500 heptagons 3-5% faster
+# (README "Building"). Never FMA: a fused multiply-add rounds once where the portable build rounds
+# twice, and the two builds must give the same bits (.ci/simd_identity.sh checks that they do).
+set(POLYDEM_SIMD "sse2" CACHE STRING "x86-64 vector instructions: sse2 (portable) or avx2 (faster, same results)")
+set_property(CACHE POLYDEM_SIMD PROPERTY STRINGS sse2 avx2)
+if(POLYDEM_SIMD STREQUAL "avx2")
+  add_compile_options(-mavx2 -mno-fma)
+elseif(NOT POLYDEM_SIMD STREQUAL "sse2")
+  message(FATAL_ERROR "POLYDEM_SIMD=${POLYDEM_SIMD}: give sse2 (the portable default) or avx2")
+endif()
+add_compile_definitions(POLYDEM_SIMD_NAME="${POLYDEM_SIMD}")
 include(cmake/sanitizers.cmake)
 
 add_subdirectory(engine)

@@ -69,7 +69,7 @@ for line in open(runs_path):
     if key not in runs: order.append(key)
     runs[key].append(j)
 fields = ["shape", "particles", "threads", "steps", "rounds", "contacts_per_particle", "particle_steps_per_second",
-          "best_particle_steps_per_second", "peak_bytes_per_particle", "cores", "cpu", "pinned_to"]
+          "best_particle_steps_per_second", "peak_bytes_per_particle", "cores", "cpu", "pinned_to", "simd"]
 new_file = not os.path.exists(out_path)
 rate = {}
 with open(out_path, "a", newline="") as f:
@@ -82,7 +82,7 @@ with open(out_path, "a", newline="") as f:
         row = [first["shape"], first["particles"], first["threads"], first["steps"], len(js),
                first["contacts_per_particle"], rate[key], max(j["best_particle_steps_per_second"] for j in js),
                max(j["peak_bytes_per_particle"] for j in js), first["cores"], first["cpu"],
-               pin if first["threads"] == 1 else "none"]
+               pin if first["threads"] == 1 else "none", first.get("simd", "")]
         w.writerow(row)
         print(",".join(str(x) for x in row))
 print(f"\nsweep: {out_path}, medians of {rounds} interleaved rounds (M particle-steps/s)")

@@ -33,7 +33,10 @@ add_library(polydem_engine SHARED
   io/checkpoint_format.cpp
   io/checkpoint_directory.cpp
   export/model_export.cpp
+  core/simd_check.cpp
 )
+# The check that this CPU has the instructions the build chose must itself run on any x86-64.
+set_source_files_properties(core/simd_check.cpp PROPERTIES COMPILE_OPTIONS "-mno-avx")
 target_include_directories(polydem_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(polydem_engine PUBLIC Eigen3::Eigen Boost::thread Threads::Threads ${CMAKE_DL_LIBS})
 # The engine's own calls to its exported functions (warm_overlap_geometry to overlap_at_crossings,

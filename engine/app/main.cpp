@@ -298,7 +298,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::cout << "polydem 0.1.0\n";
+    std::cout << "polydem 0.1.0 (vector instructions: " POLYDEM_SIMD_NAME ")\n";
     return 0;
   }
   if (command == "run") return run_command(argc, argv);

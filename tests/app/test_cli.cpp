@@ -42,7 +42,10 @@ TEST(Cli, HelpAndVersion) {
     EXPECT_EQ(r.status, 0) << args;
     EXPECT_NE(r.output.find("usage"), std::string::npos) << args;
   }
-  EXPECT_EQ(polydem("--version").status, 0);
+  r = polydem("--version");
+  EXPECT_EQ(r.status, 0);
+  // It names the build's vector instructions (cmake -DPOLYDEM_SIMD), for bug reports and benchmarks.
+  EXPECT_NE(r.output.find(std::string("vector instructions: ") + POLYDEM_SIMD_NAME), std::string::npos) << r.output;
   EXPECT_EQ(polydem("").status, 2);
   r = polydem("frobnicate");
   EXPECT_EQ(r.status, 2);
