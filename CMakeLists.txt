@@ -27,8 +27,8 @@ find_package(Threads REQUIRED)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 # Vector instructions: sse2, x86-64's baseline, runs on any x86-64 machine; avx2 (Haswell, Zen and
-# later) lets the compiler use three-operand instructions and ran 4500 heptagons 3-5% faster
-# (README "Building"). Never FMA: a fused multiply-add rounds once where the portable build rounds
+# later) lets the compiler use three-operand instructions and ran 4500 heptagons 3-8% faster
+# (README, "Quick start"). Never FMA: a fused multiply-add rounds once where the portable build rounds
 # twice, and the two builds must give the same bits (.ci/simd_identity.sh checks that they do).
 set(POLYDEM_SIMD "sse2" CACHE STRING "x86-64 vector instructions: sse2 (portable) or avx2 (faster, same results)")
 set_property(CACHE POLYDEM_SIMD PROPERTY STRINGS sse2 avx2)

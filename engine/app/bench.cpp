@@ -327,8 +327,8 @@ int bench_command(int argc, char** argv) {
       << ",\n  \"stage_seconds\": {";
   for (std::size_t k = 0; k < kStageParts; ++k)
     out << (k ? ", " : "") << json_string(kStagePartNames[k]) << ": " << exact(best->stages.seconds(k));
-  out << "},\n  \"simd\": \"" POLYDEM_SIMD_NAME "\",\n  \"cores\": " << boost::thread::hardware_concurrency() << ",\n  \"cpu\": " << json_string(cpu_model())
-      << "\n}\n";
+  out << "},\n  \"simd\": \"" POLYDEM_SIMD_NAME "\",\n  \"cores\": " << boost::thread::hardware_concurrency()
+      << ",\n  \"cpu\": " << json_string(cpu_model()) << "\n}\n";
   std::cout << out.str();
   // The best repetition's stage table on stderr, as `polydem run` prints it: where the time
   // went, and what the wake-ups and waits of the parallel passes cost.

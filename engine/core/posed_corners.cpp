@@ -67,8 +67,9 @@ void PosedCorners::update_range(const World& world, std::size_t begin, std::size
     const Vec2* local = local_.data() + offset_[i];
     const std::size_t n = offset_[i + 1] - offset_[i];
     // The box grows with each corner as it is posed, while the corner is in a register.
-    Box box{x + rotate(local[0], c, s), Vec2()};
-    box.hi = out[0] = box.lo;
+    const Vec2 first = x + rotate(local[0], c, s);
+    out[0] = first;
+    Box box{first, first};
     for (std::size_t k = 1; k < n; ++k) {
       const Vec2 corner = x + rotate(local[k], c, s);
       out[k] = corner;

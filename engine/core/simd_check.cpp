@@ -3,7 +3,6 @@
 // older machine than the one it was built for says what to do. This file is compiled for plain
 // x86-64 (engine/CMakeLists.txt), and its check runs among the engine library's first
 // constructors, before those of the code that uses the wider instructions.
-#include <cstdio>
 #include <cstring>
 #include <unistd.h>
 
@@ -19,8 +18,7 @@ namespace {
       "polydem: this build uses AVX2 instructions (cmake -DPOLYDEM_SIMD=avx2), which this CPU does not have;\n"
       "         rebuild with -DPOLYDEM_SIMD=sse2 (the default; the results are the same)\n";
   // write(2), not stdio: nothing of the C++ runtime is needed, or may be initialised yet.
-  if (write(STDERR_FILENO, kMessage, sizeof kMessage - 1) < 0) {
-  }
+  [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
   _exit(70);  // EX_SOFTWARE
 #endif
 }
