@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -28,6 +29,7 @@
 #include "io/json_text.hpp"
 #include "io/run_report.hpp"
 #include "output/thermo/thermo.hpp"
+#include "progress.hpp"
 #include "share_passes_option.hpp"
 #include "sched/thread_pool.hpp"
 #include "sim/simulation.hpp"
@@ -38,7 +40,7 @@ namespace {
 
 constexpr const char* kBenchUsage =
     "usage: polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]"
-    " [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always] [--sort N]\n";
+    " [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always] [--sort N] [--quiet]\n";
 
 [[noreturn]] void bench_usage(const std::string& message) {
   std::cerr << "polydem bench: " << message << "\n" << kBenchUsage;
@@ -62,7 +64,8 @@ void bench_help() {
                "  --share-passes auto (default): steps run on one thread while that has been faster than\n"
                "               sharing them; always: every step is shared (as in 'polydem run')\n"
                "  --sort N     puts the bodies in spatial order every N steps (the case command 'sort every N');\n"
-               "               default 1000, as in 'polydem run'; 0: never\n";
+               "               default 1000, as in 'polydem run'; 0: never\n"
+               "  --quiet, -q  no progress on stderr (the warm-up's, and a line per repetition)\n";
 }
 
 long parse_count(const std::string& option, const std::string& value, long min, long max) {
@@ -180,13 +183,13 @@ void stop_bodies(ParticleStore& b) {
 // narrowphase's motion bound on a motion that brings no pair closer. The quench stops every body
 // when the kinetic energy has passed a maximum (checked every 20 steps): for one mode of
 // vibration that is where it passes its rest position, so stopping there leaves nothing of it.
-void warm_up(Simulation& sim, long steps) {
+void warm_up(Simulation& sim, long steps, RunMonitor* progress) {
   constexpr long kChunk = 20;
   const long fall = steps / 2, quench = steps * 2 / 5;
-  sim.run(fall, fall, nullptr);
+  sim.run(fall, steps, progress);
   double last = kinetic_energy(sim.world());
   for (long done = 0; done + kChunk <= quench; done += kChunk) {
-    sim.run(kChunk, kChunk, nullptr);
+    sim.run(kChunk, steps, progress);
     const double now = kinetic_energy(sim.world());
     if (now < last) {
       stop_bodies(sim.world().bodies);
@@ -196,7 +199,7 @@ void warm_up(Simulation& sim, long steps) {
     }
   }
   const long rest = steps - fall - quench / kChunk * kChunk;
-  sim.run(rest, rest, nullptr);
+  sim.run(rest, steps, progress);
 }
 
 }  // namespace
@@ -208,6 +211,7 @@ int bench_command(int argc, char** argv) {
   std::string from;  // a packing --save wrote, timed again
   unsigned threads = std::max(1u, boost::thread::hardware_concurrency());
   bool adaptive = true;  // --share-passes auto
+  bool quiet = false;  // --quiet: no progress on stderr
   std::string sort_line;  // --sort N: "sort every N\n"; none: the engine's default
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -227,6 +231,7 @@ int bench_command(int argc, char** argv) {
     else if (a == "--repeat") repeat = parse_count(a, value(), 1, 1000);
     else if (a == "--save") save = value();
     else if (a == "--from") from = value();
+    else if (a == "--quiet" || a == "-q") quiet = true;
     else if (a == "--sort") sort_line = "sort every " + std::to_string(parse_count(a, value(), 0, 100000000)) + "\n";
     else if (a == "--share-passes") {
       const std::string v = value();
@@ -264,8 +269,14 @@ int bench_command(int argc, char** argv) {
   sim.execute(script, nullptr);
   // A loaded packing only needs its Gear derivatives back and the loading's transient gone.
   if (warmup < 0) warmup = !from.empty() ? 1000 : static_cast<long>(std::lround(0.5 / sim.world().dt));
-  if (!from.empty()) sim.run(warmup, warmup, nullptr);
-  else warm_up(sim, warmup);
+  {
+    // The warm-up takes minutes at 64 000 particles: its progress, as `polydem run` shows it
+    // (the timed steps run without a monitor).
+    ProgressMonitor progress(quiet, "bench warm-up");
+    if (!from.empty()) sim.run(warmup, warmup, &progress);
+    else warm_up(sim, warmup, &progress);
+    progress.end();
+  }
   if (!save.empty()) {
     save_packing(sim.world(), save, packing_case(shape, particles, corners, save) + sort_line + "run " + std::to_string(steps) + "\n");
     write_file_atomically(save + "/bench.txt", [&](std::ostream& out) {
@@ -291,6 +302,10 @@ int bench_command(int argc, char** argv) {
                 {now.wall - then.wall, now.work - then.work, now.critical - then.critical, now.calls - then.calls});
     }
     timings.push_back({wall, spent});
+    if (!quiet)
+      std::cerr << "polydem bench: repetition " << r + 1 << " of " << repeat << ": " << std::setprecision(4) << wall
+                << " s, " << std::setprecision(3) << sim.world().bodies.mobile_count() * static_cast<double>(steps) / wall / 1e6
+                << " M particle-steps/s" << std::endl;
   }
   std::vector<double> walls;
   for (const Timing& t : timings) walls.push_back(t.wall);

@@ -32,7 +32,8 @@ usage:
   polydem plugins [KIND]
   polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
   polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
-                [--warmup W] [--repeat R] [--save DIR] [--share-passes auto|always]
+                [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always]
+                [--sort N] [--quiet]
   polydem --help | --version
 
 run        executes the case file CASE (LAMMPS style: one command per line, '#' comments,

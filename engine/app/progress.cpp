@@ -39,8 +39,12 @@ int stop_signal() { return g_signal; }
 
 bool ProgressMonitor::stop_requested() const { return g_signal != 0; }
 
-ProgressMonitor::ProgressMonitor(bool quiet)
-    : quiet_(quiet), terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()), last_(start_) {}
+ProgressMonitor::ProgressMonitor(bool quiet, std::string label)
+    : quiet_(quiet),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      label_(label.empty() ? label : label + ": "),
+      start_(Clock::now()),
+      last_(start_) {}
 
 void ProgressMonitor::step_done(const World& world, long long done, long long total) {
   if (quiet_ || (done % 16 != 0 && done != total)) return;  // reading the clock every step costs
@@ -58,13 +62,13 @@ void ProgressMonitor::step_done(const World& world, long long done, long long to
   if (terminal_) {
     constexpr int width = 30;
     const int filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r[%s%s] %3.0f%%  step %lld/%lld  %zu particles  %.3g steps/s  ETA %s ",
+    std::fprintf(stderr, "\r%s[%s%s] %3.0f%%  step %lld/%lld  %zu particles  %.3g steps/s  ETA %s ", label_.c_str(),
                  std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), 100 * fraction, done,
                  total, particles, rate_, clock_text(eta).c_str());
     drawn_ = true;
   } else {
-    std::fprintf(stderr, "polydem: step %lld/%lld (%.0f%%), t = %.6g s, %zu particles, %.3g steps/s, ETA %s\n",
-                 done, total, 100 * fraction, world.time, particles, rate_, clock_text(eta).c_str());
+    std::fprintf(stderr, "polydem: %sstep %lld/%lld (%.0f%%), t = %.6g s, %zu particles, %.3g steps/s, ETA %s\n",
+                 label_.c_str(), done, total, 100 * fraction, world.time, particles, rate_, clock_text(eta).c_str());
   }
   std::fflush(stderr);
 }

@@ -3,6 +3,7 @@
 // per second; otherwise (a log file, CI) one line every few seconds.
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include "sim/simulation.hpp"
 
@@ -16,7 +17,8 @@ inline constexpr int kExitInterrupted = 3;
 
 class ProgressMonitor final : public RunMonitor {
  public:
-  explicit ProgressMonitor(bool quiet);
+  // `label`, when given, says what is running: "polydem: <label>: step ..." ("bench warm-up").
+  explicit ProgressMonitor(bool quiet, std::string label = "");
   void step_done(const World& world, long long done, long long total) override;
   // True once SIGINT or SIGTERM has arrived (see watch_stop_signals).
   bool stop_requested() const override;
@@ -25,6 +27,7 @@ class ProgressMonitor final : public RunMonitor {
  private:
   using Clock = std::chrono::steady_clock;
   bool quiet_, terminal_;
+  std::string label_;  // "" or "<label>: "
   bool drawn_ = false;
   Clock::time_point start_, last_;
   long long last_done_ = 0;

@@ -189,6 +189,16 @@ TEST(Cli, BenchPrintsItsJson) {
                           "\"particle_steps_per_second\"", "\"contacts\"", "\"stage_seconds\"", "\"cores\"",
                           "\"peak_bytes_per_particle\"", "\"candidate_pairs\"", "\"share_passes\": \"auto\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
+  // Progress on stderr: the warm-up's last line (off a terminal, one every few seconds and the
+  // last), and a line per repetition; none of it with --quiet, the stage table still.
+  for (const char* line : {"polydem: bench warm-up: step 50/50 (100%)", "polydem bench: repetition 1 of 2: ",
+                           "polydem bench: repetition 2 of 2: "})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  Result quiet = polydem("bench --particles 50 --steps 5 --warmup 20 --repeat 1 --threads 1 --quiet");
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("warm-up: step"), std::string::npos) << quiet.output;
+  EXPECT_EQ(quiet.output.find("repetition 1 of 1:"), std::string::npos) << quiet.output;
+  EXPECT_NE(quiet.output.find("stage table"), std::string::npos) << quiet.output;
   EXPECT_EQ(polydem("bench --shape cube").status, 2);
   EXPECT_EQ(polydem("bench --particles 1").status, 2);
   // Every N gets a box that holds it: 4, 100 and 121 once did not (fill_region placed one short).
