@@ -5,6 +5,7 @@
 #   ROUNDS=R bench/sweep.sh ...           rounds (default 3)
 #   PIN=C bench/sweep.sh ...              the core one-thread runs are pinned to (default 0;
 #                                         PIN=none leaves them to the scheduler)
+#   SWEEP_CSV=F bench/sweep.sh ...        appends to F instead
 # This machine's speed drifts by up to 1.5x between spells of minutes, so the configurations
 # are interleaved: every round times each (shape, N, threads) once, 3 repetitions of 1000 steps,
 # and a configuration's figure is the median over the rounds of each round's median. The ratios
@@ -33,8 +34,9 @@ if [ "$pin" != none ]; then
   pin_prefix=(taskset -c "$pin")
 fi
 [ -x "$polydem" ] || { echo "sweep.sh: $polydem: no such program (build first, or pass its path)" >&2; exit 1; }
-# One file per date and commit, so that a file's rows all come from one build.
-out=bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv
+# One file per date and commit, so that a file's rows all come from one build (SWEEP_CSV=F: F;
+# bench/goals.sh names it before it starts, so that a run past midnight finds its rows).
+out=${SWEEP_CSV:-bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv}
 work=$(mktemp -d /tmp/polydem-sweep.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 for shape in heptagon disc; do
