@@ -17,7 +17,8 @@
 # Appends to bench/results/sweep-<date>-<commit>.csv with the peak resident memory per particle,
 # the machine's core count and CPU, and prints those ratios. The best repetition's stage table
 # of every run goes to stderr. 3 rounds and the warm-ups took 19 minutes on 2 cores (2026-12-14,
-# commit b9ac141); 2 rounds took 17 minutes (2026-12-20, 4e76477).
+# commit b9ac141); 2 rounds took 17 minutes (2026-12-20, 4e76477), and 8 inside bench/goals.sh
+# three hours later (afd4b7c).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 polydem=${1:-build/polydem}
