@@ -6,7 +6,7 @@
 # from their figures alone prints and writes bench/results/goals-<date>-<commit>.csv
 # (goal,measured,target,met,from). Their raw rows go where those scripts put them
 # (bench/results/sweep-<date>-<commit>.csv, bench/results/vs_peers.csv).
-#   bench/goals.sh [POLYDEM]       default build/polydem; 11-12 minutes on 2 cores (2026-12-20)
+#   bench/goals.sh [POLYDEM]       default build/polydem; 11-13 minutes on 2 cores (2026-12-20)
 #   ROUNDS=R bench/goals.sh        the sweep's rounds (default 2)
 #   SIZES="1000 4500" bench/goals.sh   the sweep's sizes (default 1000 4500 16000 64000; 4500
 #                                  must be among them), for a quicker look
