@@ -302,10 +302,14 @@ int bench_command(int argc, char** argv) {
                 {now.wall - then.wall, now.work - then.work, now.critical - then.critical, now.calls - then.calls});
     }
     timings.push_back({wall, spent});
-    if (!quiet)
-      std::cerr << "polydem bench: repetition " << r + 1 << " of " << repeat << ": " << std::setprecision(4) << wall
-                << " s, " << std::setprecision(3) << sim.world().bodies.mobile_count() * static_cast<double>(steps) / wall / 1e6
-                << " M particle-steps/s" << std::endl;
+    if (!quiet) {
+      // Formatted apart, so that std::cerr's precision stays what the stage table below expects.
+      std::ostringstream line;
+      line << "polydem bench: repetition " << r + 1 << " of " << repeat << ": " << std::setprecision(4) << wall
+           << " s, " << std::setprecision(3) << sim.world().bodies.mobile_count() * static_cast<double>(steps) / wall / 1e6
+           << " M particle-steps/s\n";
+      std::cerr << line.str() << std::flush;
+    }
   }
   std::vector<double> walls;
   for (const Timing& t : timings) walls.push_back(t.wall);
