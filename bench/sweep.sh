@@ -52,11 +52,13 @@ for round in $(seq "$rounds"); do
     for n in "${sizes[@]}"; do
       for threads in 1 2; do
         echo "sweep: round $round of $rounds, $n ${shape}s, $threads thread(s)" >&2
-        # One JSON object per line, for the summary below.
+        # One JSON object per line, for the summary below. Written to a file first and read
+        # after the run, so that no Python starts beside it: one did, taking a core while the
+        # run's sharing policy timed its first steps (engine/sched/sharing_policy.hpp).
         prefix=()
         [ "$threads" -eq 1 ] && prefix=("${pin_prefix[@]}")
-        "${prefix[@]}" "$polydem" bench --from "$work/$shape-$n" --threads "$threads" --steps 1000 --repeat 3 |
-          /usr/bin/python3 -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' >> "$work/runs.jsonl"
+        "${prefix[@]}" "$polydem" bench --from "$work/$shape-$n" --threads "$threads" --steps 1000 --repeat 3 > "$work/run.json"
+        /usr/bin/python3 -c 'import json,sys; print(json.dumps(json.load(sys.stdin)))' < "$work/run.json" >> "$work/runs.jsonl"
       done
     done
   done

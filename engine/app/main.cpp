@@ -42,7 +42,8 @@ run        executes the case file CASE (LAMMPS style: one command per line, '#' 
   --share-passes auto|always
                   auto (default): steps run on one thread while that has been faster than
                   sharing them (small systems, where waking a thread costs more than it
-                  saves; both ways are timed again every 4096 steps); always: every step is
+                  saves; both ways are timed again 256 and 512 steps after a choice
+                  is made or changed, then every 4096 steps); always: every step is
                   shared. Results are the same either way
   --out DIR       output directory (default: out/<case name>); created if missing
   -var NAME VALUE sets ${NAME}; wins over the case file's 'variable' lines (repeatable)

@@ -6,11 +6,20 @@
 // on two threads than on one. Per step, not per pass, because what sharing costs lands partly
 // in the passes after it (a body moved on one core is read on the other).
 //
-//   steps:   0..15 shared | 16..31 alone | then the faster way; every kPeriod steps the faster
-//            way is timed for a window and the other way for the next, and the faster is kept
+//   steps:   0..15 shared | 16..31 alone | then the faster way; at the end of each period after
+//            that, the faster way is timed for a window and the other way for the next, and the
+//            faster is kept. The periods are 256 steps long for the first two timings after the
+//            choice is made or changed, 4096 after that: 256, 256, 4096, 4096, ...
 //
-// So 16 steps in 4096 run the slower way (0.4%); a heap poured at one particle per hundred
-// steps has grown by some 40 particles between two timings.
+// Why the short periods first: a program that starts beside the run while the first windows
+// are timed makes sharing look slower. A `polydem bench` piped into a Python that reads its JSON
+// (38 ms of start-up; 0.13 ms a step for 1000 heptagons) ran 3984 of its 4000 steps alone, at 7.7 M
+// particle-steps/s instead of the 10.5 M that sharing gave, in 1 run of 4 by hand and in 4 of 4
+// inside bench/sweep.sh: the choice held for 4096 steps. Now a wrong first choice lasts 256 steps,
+// unless what slowed it lasts too. Two short periods, not more, so that they are over by step
+// 544, within `polydem bench`'s 1000 warm-up steps: its timed steps are timed as before. Once
+// the periods are long, 16 steps in 4096 run the slower way (0.4%); a heap poured at one particle
+// per hundred steps has grown by some 40 particles between two timings.
 //
 // Each window's first kSettle steps are not counted (caches refilling after the switch); the
 // rest give a median, which one slow step (an output written, the host taking the core) does
@@ -22,7 +31,7 @@ namespace polydem {
 
 class SharingPolicy {
  public:
-  static constexpr long kWindow = 16, kSettle = 4, kPeriod = 4096;
+  static constexpr long kWindow = 16, kSettle = 4, kShortPeriod = 256, kShortPeriods = 2, kPeriod = 4096;
 
   // For the step about to run.
   bool alone() const { return where(step_).alone; }
@@ -36,11 +45,19 @@ class SharingPolicy {
     auto mid = samples_.begin() + samples_.size() / 2;
     std::nth_element(samples_.begin(), mid, samples_.end());
     median_[p.alone] = *mid;
-    if (p.decides) prefer_alone_ = median_[1] < median_[0];
+    if (!p.decides) return;
+    const bool alone_faster = median_[1] < median_[0];
+    // The first decision, or a change of mind, starts the short periods again.
+    confirmed_ = period_ == 0 || alone_faster != prefer_alone_ ? 0 : confirmed_ + 1;
+    period_ = confirmed_ < kShortPeriods ? kShortPeriod : kPeriod;
+    prefer_alone_ = alone_faster;
+    period_start_ = step_;
   }
   bool prefers_alone() const { return prefer_alone_; }
   // The medians of the last windows, shared and alone (< 0: not timed yet).
   double median(bool alone) const { return median_[alone]; }
+  // The length of the period running now (0 before the first decision).
+  long period() const { return period_; }
   // Steps recorded, and how many of them ran alone (for the run's report).
   long steps() const { return step_; }
   long alone_steps() const { return alone_steps_; }
@@ -56,14 +73,16 @@ class SharingPolicy {
       const long offset = step % kWindow;
       return {step >= kWindow, offset, step == 2 * kWindow - 1};
     }
-    const long q = (step - 2 * kWindow) % kPeriod;
-    if (q < kPeriod - 2 * kWindow) return {prefer_alone_, kWindow, false};
-    if (q < kPeriod - kWindow) return {prefer_alone_, q - (kPeriod - 2 * kWindow), false};
-    const long offset = q - (kPeriod - kWindow);
+    const long q = step - period_start_;  // within the period, which ends with its two windows
+    if (q < period_ - 2 * kWindow) return {prefer_alone_, kWindow, false};
+    if (q < period_ - kWindow) return {prefer_alone_, q - (period_ - 2 * kWindow), false};
+    const long offset = q - (period_ - kWindow);
     return {!prefer_alone_, offset, offset == kWindow - 1};
   }
 
   long step_ = 0, alone_steps_ = 0;
+  long period_ = 0, period_start_ = 0;  // the period after the last decision, and its first step
+  long confirmed_ = 0;                   // timings since the choice was made or last changed
   bool prefer_alone_ = false;
   double median_[2] = {-1, -1};
   std::array<double, kWindow - kSettle> samples_{};
