@@ -38,6 +38,13 @@ fi
 # One file per date and commit, so that a file's rows all come from one build (SWEEP_CSV=F: F;
 # bench/goals.sh names it before it starts, so that a run past midnight finds its rows).
 out=${SWEEP_CSV:-bench/results/sweep-$(date +%Y-%m-%d)-$(git rev-parse --short HEAD 2>/dev/null || echo unknown).csv}
+# The CSV's columns. steps_alone: of a run's steps (warm-up and timed), those its sharing policy
+# ran on one thread, the median over the rounds (nearly all of them where one thread is faster).
+fields=shape,particles,threads,steps,rounds,contacts_per_particle,particle_steps_per_second,best_particle_steps_per_second,peak_bytes_per_particle,cores,cpu,pinned_to,simd,steps_alone
+if [ -f "$out" ] && [ "$(head -1 "$out")" != "$fields" ]; then
+  echo "sweep.sh: $out has other columns (an older sweep.sh wrote it): move it aside, or give SWEEP_CSV=another file" >&2
+  exit 1
+fi
 work=$(mktemp -d /tmp/polydem-sweep.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 for shape in heptagon disc; do
@@ -63,9 +70,9 @@ for round in $(seq "$rounds"); do
     done
   done
 done
-/usr/bin/python3 - "$work/runs.jsonl" "$out" "$rounds" "$pin" <<'EOF'
+/usr/bin/python3 - "$work/runs.jsonl" "$out" "$rounds" "$pin" "$fields" <<'EOF'
 import collections, csv, json, os, statistics, sys
-runs_path, out_path, rounds, pin = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+runs_path, out_path, rounds, pin, fields = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5].split(",")
 runs = collections.defaultdict(list)
 order = []
 for line in open(runs_path):
@@ -73,8 +80,6 @@ for line in open(runs_path):
     key = (j["shape"], j["particles"], j["threads"])
     if key not in runs: order.append(key)
     runs[key].append(j)
-fields = ["shape", "particles", "threads", "steps", "rounds", "contacts_per_particle", "particle_steps_per_second",
-          "best_particle_steps_per_second", "peak_bytes_per_particle", "cores", "cpu", "pinned_to", "simd"]
 new_file = not os.path.exists(out_path)
 rate = {}
 with open(out_path, "a", newline="") as f:
@@ -87,7 +92,8 @@ with open(out_path, "a", newline="") as f:
         row = [first["shape"], first["particles"], first["threads"], first["steps"], len(js),
                first["contacts_per_particle"], rate[key], max(j["best_particle_steps_per_second"] for j in js),
                max(j["peak_bytes_per_particle"] for j in js), first["cores"], first["cpu"],
-               pin if first["threads"] == 1 else "none", first.get("simd", "")]
+               pin if first["threads"] == 1 else "none", first.get("simd", ""),
+               f'{statistics.median(j.get("steps_alone", 0) for j in js):g}']
         w.writerow(row)
         print(",".join(str(x) for x in row))
 print(f"\nsweep: {out_path}, medians of {rounds} interleaved rounds (M particle-steps/s)")
@@ -96,7 +102,9 @@ for shape in sorted({k[0] for k in order}):
     for n in sizes:
         one, two = rate.get((shape, n, 1)), rate.get((shape, n, 2))
         if one and two:
-            print(f"  {shape} {n}: 1 thread {one / 1e6:.2f}, 2 threads {two / 1e6:.2f}, 2 / 1 = {two / one:.2f}")
+            alone = [j.get("steps_alone", 0) for j in runs[(shape, n, 2)]]
+            print(f"  {shape} {n}: 1 thread {one / 1e6:.2f}, 2 threads {two / 1e6:.2f}, 2 / 1 = {two / one:.2f}"
+                  f" (steps alone on 2 threads: {', '.join(str(a) for a in alone)})")
     for threads in (1, 2):
         r = [rate[(shape, n, threads)] for n in sizes if (shape, n, threads) in rate]
         if len(r) > 1:

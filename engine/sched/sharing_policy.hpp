@@ -22,8 +22,13 @@
 // per hundred steps has grown by some 40 particles between two timings.
 //
 // Each window's first kSettle steps are not counted (caches refilling after the switch); the
-// rest give a median, which one slow step (an output written, the host taking the core) does
-// not move. Which way a step runs never changes what it computes (task_system.hpp).
+// rest give a mean without their slowest step, which one slow step (an output written, the
+// host taking the core) does not move. A mean, not a median: what a run gets is the mean, and
+// shared steps have a tail that a median does not see. 1000 discs on two threads, timed
+// shared at 0.037-0.039 ms a step (median) against 0.035-0.038 alone, ran at 20 M
+// particle-steps/s when every step was shared (0.050 ms a step), 28 M alone: the medians nearly
+// tied, and when one came out the wrong way a sweep's run went shared at 22 M. Which way a step
+// runs never changes what it computes (task_system.hpp).
 #include <algorithm>
 #include <array>
 
@@ -42,11 +47,15 @@ class SharingPolicy {
     if (p.offset < kSettle || p.offset >= kWindow) return;
     samples_[p.offset - kSettle] = seconds;
     if (p.offset + 1 < kWindow) return;
-    auto mid = samples_.begin() + samples_.size() / 2;
-    std::nth_element(samples_.begin(), mid, samples_.end());
-    median_[p.alone] = *mid;
+    // Summed without the slowest, not summed and then less it: a slow second would swallow
+    // the others' digits.
+    const auto slowest = std::max_element(samples_.begin(), samples_.end());
+    double sum = 0;
+    for (auto t = samples_.begin(); t != samples_.end(); ++t)
+      if (t != slowest) sum += *t;
+    step_time_[p.alone] = sum / static_cast<double>(samples_.size() - 1);
     if (!p.decides) return;
-    const bool alone_faster = median_[1] < median_[0];
+    const bool alone_faster = step_time_[1] < step_time_[0];
     // The first decision, or a change of mind, starts the short periods again.
     confirmed_ = period_ == 0 || alone_faster != prefer_alone_ ? 0 : confirmed_ + 1;
     period_ = confirmed_ < kShortPeriods ? kShortPeriod : kPeriod;
@@ -54,8 +63,9 @@ class SharingPolicy {
     period_start_ = step_;
   }
   bool prefers_alone() const { return prefer_alone_; }
-  // The medians of the last windows, shared and alone (< 0: not timed yet).
-  double median(bool alone) const { return median_[alone]; }
+  // The mean step time (without the slowest step) of the last windows, shared and alone
+  // (< 0: not timed yet).
+  double step_time(bool alone) const { return step_time_[alone]; }
   // The length of the period running now (0 before the first decision).
   long period() const { return period_; }
   // Steps recorded, and how many of them ran alone (for the run's report).
@@ -84,7 +94,7 @@ class SharingPolicy {
   long period_ = 0, period_start_ = 0;  // the period after the last decision, and its first step
   long confirmed_ = 0;                   // timings since the choice was made or last changed
   bool prefer_alone_ = false;
-  double median_[2] = {-1, -1};
+  double step_time_[2] = {-1, -1};
   std::array<double, kWindow - kSettle> samples_{};
 };
 

@@ -52,8 +52,8 @@ void print_sharing(std::ostream& out, const SharingPolicy& policy) {
   const auto precision = out.precision();
   out << "  sharing: " << policy.alone_steps() << " of " << policy.steps()
       << " steps ran on one thread (where that was faster, and to time it)" << std::setprecision(3);
-  if (policy.median(true) >= 0 && policy.median(false) >= 0)
-    out << "; last timing: median step " << 1e3 * policy.median(true) << " ms alone, " << 1e3 * policy.median(false)
+  if (policy.step_time(true) >= 0 && policy.step_time(false) >= 0)
+    out << "; last timing: mean step " << 1e3 * policy.step_time(true) << " ms alone, " << 1e3 * policy.step_time(false)
         << " ms shared, so now " << (policy.prefers_alone() ? "alone" : "shared");
   out << "; --share-passes always shares every step\n";
   out.flags(flags);

@@ -37,8 +37,8 @@ TEST(SharingPolicy, TimesEachWayThenKeepsToTheFaster) {
   }
   EXPECT_TRUE(small.prefers_alone());
   EXPECT_FALSE(large.prefers_alone());
-  EXPECT_DOUBLE_EQ(small.median(true), 1e-4);
-  EXPECT_DOUBLE_EQ(small.median(false), 2e-4);
+  EXPECT_DOUBLE_EQ(small.step_time(true), 1e-4);
+  EXPECT_DOUBLE_EQ(small.step_time(false), 2e-4);
 }
 
 TEST(SharingPolicy, OneSlowStepOrTheFirstStepsOfAWindowDoNotDecide) {
@@ -51,7 +51,22 @@ TEST(SharingPolicy, OneSlowStepOrTheFirstStepsOfAWindowDoNotDecide) {
     return alone ? 1e-4 : 2e-4;
   });
   EXPECT_TRUE(policy.prefers_alone());
-  EXPECT_DOUBLE_EQ(policy.median(true), 1e-4);
+  EXPECT_DOUBLE_EQ(policy.step_time(true), 1e-4);
+}
+
+TEST(SharingPolicy, SharedStepsWithATailAreSlowerThoughTheirMedianIsNot) {
+  // What 1000 discs did on two threads: most shared steps as fast as alone or a little faster,
+  // but one in four much slower (a late wake-up). The run gets the mean, so alone is faster:
+  // shared (9 x 0.9 + 2 x 2.0) / 11 = 1.1 (its 12 timed steps, the slowest left out), alone
+  // 1.0, while the medians would have been 0.9 and 1.0.
+  SharingPolicy policy;
+  drive(policy, 0, 2 * W, [](long s, bool alone) {
+    if (alone) return 1e-4;
+    return (s - SharingPolicy::kSettle) % 4 == 3 ? 2e-4 : 0.9e-4;
+  });
+  EXPECT_TRUE(policy.prefers_alone());
+  EXPECT_NEAR(policy.step_time(false), 1.1e-4, 1e-12);
+  EXPECT_DOUBLE_EQ(policy.step_time(true), 1e-4);
 }
 
 // The steps where the documented schedule (sharing_policy.hpp) times the other way, for a choice

@@ -37,8 +37,8 @@ TEST(Determinism, StepsRunAloneOrSharedGiveTheSameState) {
   auto adaptive = test::prepare_case(kCase, 2);
   adaptive->sim->adaptive_sharing = true;
   adaptive->sim->execute(adaptive->script, nullptr);
-  EXPECT_GE(adaptive->sim->sharing().median(true), 0) << "some steps ran alone";
-  EXPECT_GE(adaptive->sim->sharing().median(false), 0) << "some steps ran shared";
+  EXPECT_GE(adaptive->sim->sharing().step_time(true), 0) << "some steps ran alone";
+  EXPECT_GE(adaptive->sim->sharing().step_time(false), 0) << "some steps ran shared";
   EXPECT_EQ(state_hash(adaptive->world().bodies), state_hash(serial->world().bodies));
 }
 
