@@ -57,8 +57,8 @@ class SharingPolicy {
     if (!p.decides) return;
     const bool alone_faster = step_time_[1] < step_time_[0];
     // The first decision, or a change of mind, starts the short periods again.
-    confirmed_ = period_ == 0 || alone_faster != prefer_alone_ ? 0 : confirmed_ + 1;
-    period_ = confirmed_ < kShortPeriods ? kShortPeriod : kPeriod;
+    const bool first = step_ == 2 * kWindow;
+    confirmed_ = first || alone_faster != prefer_alone_ ? 0 : confirmed_ + 1;
     prefer_alone_ = alone_faster;
     period_start_ = step_;
   }
@@ -67,7 +67,7 @@ class SharingPolicy {
   // (< 0: not timed yet).
   double step_time(bool alone) const { return step_time_[alone]; }
   // The length of the period running now (0 before the first decision).
-  long period() const { return period_; }
+  long period() const { return step_ < 2 * kWindow ? 0 : confirmed_ < kShortPeriods ? kShortPeriod : kPeriod; }
   // Steps recorded, and how many of them ran alone (for the run's report).
   long steps() const { return step_; }
   long alone_steps() const { return alone_steps_; }
@@ -84,15 +84,16 @@ class SharingPolicy {
       return {step >= kWindow, offset, step == 2 * kWindow - 1};
     }
     const long q = step - period_start_;  // within the period, which ends with its two windows
-    if (q < period_ - 2 * kWindow) return {prefer_alone_, kWindow, false};
-    if (q < period_ - kWindow) return {prefer_alone_, q - (period_ - 2 * kWindow), false};
-    const long offset = q - (period_ - kWindow);
+    const long period = this->period();
+    if (q < period - 2 * kWindow) return {prefer_alone_, kWindow, false};
+    if (q < period - kWindow) return {prefer_alone_, q - (period - 2 * kWindow), false};
+    const long offset = q - (period - kWindow);
     return {!prefer_alone_, offset, offset == kWindow - 1};
   }
 
   long step_ = 0, alone_steps_ = 0;
-  long period_ = 0, period_start_ = 0;  // the period after the last decision, and its first step
-  long confirmed_ = 0;                   // timings since the choice was made or last changed
+  long period_start_ = 0;  // the first step of the period after the last decision
+  long confirmed_ = 0;     // timings since the choice was made or last changed (the period's length)
   bool prefer_alone_ = false;
   double step_time_[2] = {-1, -1};
   std::array<double, kWindow - kSettle> samples_{};
