@@ -38,6 +38,7 @@ add_executable(polydem_tests
   plugins/force/test_force_law_conformance.cpp
   plugins/integrator/gear/test_gear.cpp
   plugins/force/overlap_area/test_overlap_area.cpp
+  plugins/force/overlap_area/test_overlap_area_law.cpp
   plugins/source/fill_region/test_fill_region.cpp
   plugins/source/point_source/test_point_source.cpp
   plugins/source/rain/test_rain.cpp

@@ -5,6 +5,7 @@
 //   overlap polygon (area A, centroid C), crossings S1, S2 of the two boundaries
 //   normal      n  perpendicular to S1 S2, from i into j
 //   elastic     F_e = E A / L_c,    L_c = 4 r_i r_j / (r_i + r_j),  r = |C - centre of mass|
+//               against a fixed body (wall, floor): L_c = 4 r_i, the limit r_j -> infinity
 //   damping     F_d = gamma sqrt(m_eff E) (dA/dt) / L_c,            F_n = max(0, F_e + F_d)
 //   friction    Cundall-Strack spring, kt = 2/7 E, capped at mu F_n, viscous ct = gamma sqrt(m_eff kt)
 //

@@ -47,7 +47,18 @@ inline OverlapGeometry disc_face_overlap(double r, double depth, const Contact& 
 // 1 / L_c, L_c = 4 r_i r_j / (r_i + r_j), kept away from zero (at least a twentieth of the
 // smaller radius) for a contact at a centre of mass. The inverse, in one division, because the
 // law divides by L_c twice; roots and divisions in a chain were most of the law's own time.
-inline double inverse_characteristic_length(const Vec2& ri, const Vec2& rj, double radius_i, double radius_j) {
+//
+// A fixed body (a wall, the floor, any fixed polygon) takes the limit r_wall -> infinity, so
+// L_c = 4 r of the particle alone: a wall has no meaningful centre of mass, and its stiffness
+// must not depend on where along it a particle touches, nor on the slab's length or thickness
+// (docs/physics.md, "Walls"). Two fixed bodies are never a contact (the broadphases skip them).
+inline double inverse_characteristic_length(const Vec2& ri, const Vec2& rj, double radius_i, double radius_j,
+                                            bool wall_i, bool wall_j) {
+  if (wall_i || wall_j) [[unlikely]] {
+    const double l = wall_i ? rj.norm() : ri.norm();
+    const double floor = 0.05 * (wall_i ? radius_j : radius_i);
+    return 4 * l > floor ? 1 / (4 * l) : 1 / floor;
+  }
   const double li = ri.norm(), lj = rj.norm();
   const double floor = 0.05 * std::min(radius_i, radius_j);
   const double sum = li + lj, product = 4 * li * lj;
@@ -112,7 +123,7 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
     const std::uint32_t i = c.i, j = c.j;
     const Vec2 ri = g.centroid - b.position[i];
     const Vec2 rj = g.centroid - b.position[j];
-    const double inv_lc = overlap_area_detail::inverse_characteristic_length(ri, rj, b.radius[i], b.radius[j]);
+    const double inv_lc = overlap_area_detail::inverse_characteristic_length(ri, rj, b.radius[i], b.radius[j], b.fixed(i), b.fixed(j));
     const double root_m_e = std::sqrt(p_.modulus / (b.inv_mass[i] + b.inv_mass[j]));  // sqrt(m_eff E)
     const double elastic = p_.modulus * g.area * inv_lc;
     const double area_rate = (g.area - c.old_area) * inv_dt;
@@ -148,7 +159,8 @@ double OverlapAreaForce<Clip>::stored_energy(const World& world) const {
     if (!(g.area > 0) || !(g.chord > 0)) continue;
     const Vec2 ri = g.centroid - world.bodies.position[c.i], rj = g.centroid - world.bodies.position[c.j];
     const double inv_lc =
-        overlap_area_detail::inverse_characteristic_length(ri, rj, world.bodies.radius[c.i], world.bodies.radius[c.j]);
+        overlap_area_detail::inverse_characteristic_length(ri, rj, world.bodies.radius[c.i], world.bodies.radius[c.j],
+                                                           world.bodies.fixed(c.i), world.bodies.fixed(c.j));
     e += 0.5 * (p_.modulus * g.area * inv_lc) * (g.area / g.chord) + 0.5 * kt * c.tangential_spring * c.tangential_spring;
   }
   return e;
