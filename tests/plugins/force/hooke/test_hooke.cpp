@@ -63,6 +63,43 @@ TEST(Hooke, BounceOnTheFloorHasTheRequestedRestitution) {
   }
 }
 
+// The `damping` branch: c_n = gamma_n m_eff, so zeta = c_n / (2 sqrt(kn m_eff)), and the clipped
+// linear spring-dashpot rebounds with exp(-zeta (pi - 2 asin zeta) / sqrt(1 - zeta^2)) (the
+// formula written here, not the program's clipped_restitution). The floor's mass is infinite,
+// so there m_eff is the disc's; in the pair it is m_a m_b / (m_a + m_b).
+double analytic_restitution(double gamma_n, double kn, double m_eff) {
+  const double zeta = gamma_n * m_eff / (2 * std::sqrt(kn * m_eff));
+  return std::exp(-zeta * (M_PI - 2 * std::asin(zeta)) / std::sqrt(1 - zeta * zeta));
+}
+
+TEST(Hooke, DampingGammaNOnTheFloorGivesTheAnalyticRestitution) {
+  const double kn = 1e6, r = 0.01, m = 2500 * M_PI * r * r;
+  for (double gamma_n : {400.0, 1000.0}) {
+    auto run = setup("hooke kn 1e6 damping " + exact(gamma_n) + " friction 0", 1e-6,
+                     "boundary box xlo -1 xhi 1 ylo 0 yhi 1 side_walls no");
+    World& w = run->world();
+    const std::size_t i = add_disc(w, r, Vec2(0, r + 1e-6), Vec2(0, -1));
+    run->sim->run(20000, 20000, nullptr);
+    ASSERT_GT(w.bodies.position[i].y(), r) << "the disc must have left the floor";
+    const double e = analytic_restitution(gamma_n, kn, m);
+    EXPECT_NEAR(w.bodies.velocity[i].y(), e, 1e-3 * e) << "gamma_n " << gamma_n;
+  }
+}
+
+TEST(Hooke, DampingGammaNBetweenUnequalDiscsUsesTheReducedMass) {
+  const double kn = 1e6, gamma_n = 1000;
+  auto run = setup("hooke kn 1e6 damping 1000 friction 0.5", 1e-6);
+  World& w = run->world();
+  const std::size_t a = add_disc(w, 0.01, Vec2(-0.0101, 0), Vec2(1, 0));
+  const std::size_t b = add_disc(w, 0.02, Vec2(0.0201, 0), Vec2(-0.5, 0));
+  const double ma = w.bodies.mass[a], mb = w.bodies.mass[b];
+  run->sim->run(20000, 20000, nullptr);
+  ASSERT_TRUE(w.contacts.size() == 0 || !w.contacts.records()[0].touching) << "still in contact";
+  const double e = analytic_restitution(gamma_n, kn, ma * mb / (ma + mb));
+  const double separation_speed = w.bodies.velocity[b].x() - w.bodies.velocity[a].x();
+  EXPECT_NEAR(separation_speed, e * 1.5, 1e-3 * e * 1.5);
+}
+
 TEST(Hooke, BounceRestitutionConvergesWithTheTimeStep) {
   // The error is first order (the damping sees the half-step velocity, and the contact ends
   // between steps) with a sign that depends on where in a step the impact falls, so compare

@@ -57,6 +57,85 @@ TEST(Gear, ConvergenceOrderOnTheHarmonicOscillator) {
   EXPECT_NEAR(measured_order(verlet, 400), 2.0, 0.1);
 }
 
+// The textbook method, written here in Allen and Tildesley's scaled (Nordsieck) form, as a twin:
+// r_k = dt^k x^(k) / k!, predicted by the Pascal triangle r_k += sum_{j>k} C(j, k) r_j, then
+// corrected by r_k += c_k (dt^2/2 a(x_predicted) - r_2), with the book's coefficients typed
+// here (table E.1, second-order equations). The engine keeps unscaled derivatives and unrolled
+// Taylor sums; on the oscillator both must make the same error, so its error constant, not
+// only its order, is checked: c0 = 1/5 for 1/6 at order 3 doubles the error and keeps the order.
+// What the twin does not check: the engine's start from the force alone (start()), bodies'
+// angles (the same code as positions), and fixed bodies.
+struct OscillatorEnd {
+  double x, v;
+};
+
+OscillatorEnd textbook_gear_oscillator(int order, int steps) {
+  static const std::vector<std::vector<double>> kBook = {
+      {0, 1, 1},
+      {1.0 / 6, 5.0 / 6, 1, 1.0 / 3},
+      {19.0 / 120, 3.0 / 4, 1, 1.0 / 2, 1.0 / 12},
+      {3.0 / 16, 251.0 / 360, 1, 11.0 / 18, 1.0 / 6, 1.0 / 60},
+  };
+  const std::vector<double>& c = kBook[order - 2];
+  const double omega = 2 * M_PI, h = 1.0 / steps, wh = omega * h;
+  const int n = order + 1;
+  // The exact derivatives of cos(omega t) at 0, scaled.
+  std::vector<double> r(n, 0.0);
+  double term = 1;
+  for (int k = 0; k < n; ++k) {
+    if (k % 2 == 0) r[k] = (k % 4 == 0 ? 1 : -1) * term;
+    term *= wh / (k + 1);
+  }
+  for (int step = 0; step < steps; ++step) {
+    std::vector<double> p(n, 0.0);
+    for (int k = 0; k < n; ++k) {
+      double binomial = 1;  // C(j, k) for j = k, k + 1, ...
+      for (int j = k; j < n; ++j) {
+        p[k] += binomial * r[j];
+        binomial = binomial * (j + 1) / (j + 1 - k);
+      }
+    }
+    const double delta = -wh * wh / 2 * p[0] - p[2];
+    for (int k = 0; k < n; ++k) r[k] = p[k] + c[k] * delta;
+  }
+  return {r[0], r[1] / h};
+}
+
+// The engine's Gear on the same oscillator, from the same exact start.
+OscillatorEnd engine_gear_oscillator(int order, int steps) {
+  World w;
+  test::add_disc(w, 0.1, Vec2(1, 0));
+  const double omega = 2 * M_PI, m = w.bodies.mass[0];
+  w.dt = 1.0 / steps;
+  SerialTaskSystem tasks;
+  GearIntegrator gear(order);
+  auto& d = w.bodies.position_derivatives[0];
+  d[0] = Vec2(-omega * omega, 0);
+  d[1] = Vec2(0, 0);
+  d[2] = Vec2(std::pow(omega, 4), 0);
+  d[3] = Vec2(0, 0);
+  for (int k = 0; k < steps; ++k) {
+    gear.predict(w, tasks);
+    w.bodies.force[0] = -omega * omega * m * w.bodies.position[0];
+    gear.correct(w, tasks);
+  }
+  return {w.bodies.position[0].x(), w.bodies.velocity[0].x()};
+}
+
+TEST(Gear, ErrorConstantOfEachOrderIsTheTextbookMethods) {
+  for (int order = 2; order <= 5; ++order)
+    for (int steps : {50, 200}) {
+      const OscillatorEnd book = textbook_gear_oscillator(order, steps);
+      const OscillatorEnd engine = engine_gear_oscillator(order, steps);
+      const double book_error = std::abs(book.x - 1) + std::abs(book.v) / (2 * M_PI);
+      const double engine_error = std::abs(engine.x - 1) + std::abs(engine.v) / (2 * M_PI);
+      ASSERT_GT(book_error, 1e-11) << "order " << order << ": the error must stand above rounding";
+      EXPECT_NEAR(engine_error, book_error, 1e-3 * book_error) << "order " << order << ", " << steps << " steps";
+      EXPECT_NEAR(engine.x, book.x, 1e-3 * book_error) << "order " << order << ", " << steps << " steps";
+      EXPECT_NEAR(engine.v, book.v, 2 * M_PI * 1e-3 * book_error) << "order " << order << ", " << steps << " steps";
+    }
+}
+
 TEST(Gear, HigherOrdersAreMoreAccurateAtTheSameStep) {
   double previous = 1;
   for (int order = 2; order <= 5; ++order) {
