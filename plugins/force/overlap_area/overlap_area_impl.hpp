@@ -12,6 +12,9 @@
 namespace polydem {
 namespace overlap_area_detail {
 
+// k_t / E, the tangential spring's stiffness over the modulus (Matuttis and Chen).
+inline constexpr double kTangentialStiffnessRatio = 2.0 / 7.0;
+
 // Lens where two discs at centre distance d overlap.
 inline OverlapGeometry disc_disc_overlap(double r1, double r2, double d, const Contact& c) {
   OverlapGeometry g;
@@ -105,8 +108,9 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
   std::vector<ContactLoad>& loads = world.contacts.loads();
   const double dt = world.dt, inv_dt = 1 / dt;
   const bool update = !world.setup_pass;
-  const double kt = 2.0 / 7.0 * p_.modulus;
-  const double tangential_damping = p_.tangential_damping ? p_.damping * std::sqrt(2.0 / 7.0) : 0.0;
+  const double kt = overlap_area_detail::kTangentialStiffnessRatio * p_.modulus;
+  const double tangential_damping =
+      p_.tangential_damping ? p_.damping * std::sqrt(overlap_area_detail::kTangentialStiffnessRatio) : 0.0;
   for (std::size_t k = begin; k < end; ++k) {
     Contact& c = records[k];
     const OverlapGeometry g =
@@ -150,7 +154,7 @@ double OverlapAreaForce<Clip>::stable_timestep(const World& world) const {
 template <OverlapPolygonFn Clip>
 double OverlapAreaForce<Clip>::stored_energy(const World& world) const {
   // Approximate: the overlap as a strip of width `chord`, F_e growing linearly with its depth.
-  const double kt = 2.0 / 7.0 * p_.modulus;
+  const double kt = overlap_area_detail::kTangentialStiffnessRatio * p_.modulus;
   double e = 0;
   for (const Contact& c : world.contacts.records()) {
     if (!c.touching) continue;

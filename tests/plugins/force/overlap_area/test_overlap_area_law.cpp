@@ -107,6 +107,21 @@ TEST(OverlapAreaLaw, FloorIsAsStiffEverywhereAlongItAndForAnyThickness) {
     }
 }
 
+TEST(OverlapAreaLaw, SideWallIsAsStiffAtEveryHeight) {
+  const double depth = 1e-4;
+  for (double y : {0.05, 0.5, 0.95}) {
+    auto run = setup("overlap_area modulus 1e7 damping 0 friction 0.5", 1e-6,
+                     "boundary box xlo 0 xhi 1 ylo 0 yhi 1 thickness 0.05");
+    World& w = run->world();
+    const std::size_t p = add_polygon(w, square(Vec2(-depth, y - kSide / 2), kSide));
+    const std::size_t k = only_contact(*run);
+    ASSERT_LT(k, w.contacts.size());
+    const double sign = w.contacts.records()[k].j == p ? 1.0 : -1.0;
+    EXPECT_NEAR(sign * w.contacts.loads()[k].force.x(), wall_force_expected(depth), 1e-9 * wall_force_expected(depth))
+        << "y " << y;
+  }
+}
+
 TEST(OverlapAreaLaw, AnyFixedPolygonIsAWall) {
   // A small fixed square, not a box slab: its centre of mass lies 1 cm below the face, where a
   // slab's did, and must not count either.
@@ -144,6 +159,28 @@ TEST(OverlapAreaLaw, DiscOnTheFloorPressesWithItsCircularSegment) {
     const double expected = kModulus * area / (4 * (r - depth / 2));
     EXPECT_NEAR(sign * w.contacts.loads()[k].force.y(), expected, 1e-9 * expected) << "x " << x;
   }
+}
+
+// Two discs: the lens as two circular segments cut by the chord through the circles' crossings
+// (at distance x_a = (d^2 + R_a^2 - R_b^2) / 2d from a's centre); their contact point lies midway
+// through the overlap's depth on the line of centres.
+TEST(OverlapAreaLaw, TwoDiscsPressWithTheirLens) {
+  auto run = setup("overlap_area modulus 1e7 damping 0 friction 0.5", 1e-6);
+  World& w = run->world();
+  const double ra = 0.01, rb = 0.02, depth = 2e-4, d = ra + rb - depth;
+  const Vec2 axis = Vec2(3, 4).normalized();
+  test::add_disc(w, ra, Vec2(0, 0));
+  test::add_disc(w, rb, d * axis);
+  const std::size_t k = only_contact(*run);
+  ASSERT_LT(k, w.contacts.size());
+  const auto segment = [](double r, double x) { return r * r * std::acos(x / r) - x * std::sqrt(r * r - x * x); };
+  const double xa = (d * d + ra * ra - rb * rb) / (2 * d);
+  const double area = segment(ra, xa) + segment(rb, d - xa);
+  const double li = ra - depth / 2, lj = rb - depth / 2;
+  const Vec2 expected = kModulus * area / (4 * li * lj / (li + lj)) * axis;  // on b, from a to b
+  const Vec2 f = w.contacts.loads()[k].force;
+  EXPECT_NEAR(f.x(), expected.x(), 1e-9 * expected.norm());
+  EXPECT_NEAR(f.y(), expected.y(), 1e-9 * expected.norm());
 }
 
 // At rest on the floor the elastic force carries the weight: E s d / L_c = m g with
