@@ -231,5 +231,20 @@ TEST(Hooke, StickingSpringTurnsWithTheContactAndKeepsItsStretch) {
   }
 }
 
+// Without `kt` the tangential stiffness is 2/7 kn (LIGGGHTS' and the ARCHITECTURE's default).
+TEST(Hooke, DefaultTangentialStiffnessIsTwoSeventhsOfKn) {
+  const double kn = 1e6, overlap = 1e-3, stretch = 1e-5;
+  auto run = setup("hooke kn 1e6 damping 0 friction 1", 1e-6);
+  World& w = run->world();
+  add_disc(w, 0.01, Vec2(0, 0));
+  add_disc(w, 0.01, Vec2(0.02 - overlap, 0));
+  run->sim->run(0, 0, nullptr);
+  ASSERT_EQ(w.contacts.size(), 1u);
+  w.contacts.records()[0].tangential_spring = stretch;
+  run->sim->run(0, 0, nullptr);
+  const Vec2 f = w.contacts.loads()[0].force;
+  EXPECT_NEAR(f.dot(perp(Vec2(1, 0))), -2.0 / 7.0 * kn * stretch, 1e-9 * kn * stretch);
+}
+
 }  // namespace
 }  // namespace polydem
