@@ -1,5 +1,6 @@
 #include "rain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/state_stream.hpp"
@@ -28,7 +29,15 @@ void Rain::insert(World& world) {
     const double r = p_.mix.radii[size_class];
     bool placed = false;
     for (int t = 0; t < kTries && !placed; ++t) {
-      const Vec2 at(rng_.uniform(p_.xlo + r, p_.xhi - r), p_.y + rng_.uniform(-r_max, r_max));
+      double lo = p_.xlo, hi = p_.xhi;
+    if (p_.triangle) {
+      const long long layers = (p_.count + p_.per_layer - 1) / p_.per_layer;
+      const double half = std::max(0.5 * (p_.xhi - p_.xlo) * std::sqrt(1 - static_cast<double>(layer) / layers), r);
+      const double centre = 0.5 * (p_.xlo + p_.xhi);
+      lo = centre - half;
+      hi = centre + half;
+    }
+    const Vec2 at(rng_.uniform(lo + r, hi - r), p_.y + rng_.uniform(-r_max, r_max));
       if (!circle_is_free(world, at, r)) continue;
       NewBody body;
       body.shape = world.shapes.add(make_shape(p_.mix.shape, r, rng_));

@@ -3,6 +3,11 @@
 // layer of `per_layer` particles appears at random x in [xlo, xhi] around height y. The
 // literature finds the pressure dip under a point-source heap and not under a rained one, so
 // this is the control experiment. Particles that do not fit yet wait for the next step.
+//
+// `taper triangle` narrows the band about its centre from layer to layer, layer k of K over
+// (xhi - xlo) sqrt(1 - k / K): a constant flux over a band that narrows so raises a triangle of
+// base xhi - xlo by horizontal layers (its height h grows as d(h - h^2 / 2H) ~ dt), the shape of
+// a poured heap built without its avalanches down the flanks.
 #include "core/rng.hpp"
 #include "core/stages.hpp"
 #include "source/common/shape_recipe.hpp"
@@ -16,6 +21,7 @@ struct RainParameters {
   long long count = 1, per_layer = 1;
   ParticleMix mix;
   double vy = 0;
+  bool triangle = false;  // taper triangle: the band narrows as sqrt(1 - layer / layers)
 };
 
 class Rain final : public Source {

@@ -17,6 +17,9 @@ void register_rain(Registry& registry) {
       {"period", ParamType::Real, "0.1", "s", "time between layers", {}, 0.0, {}, true},
       {"start", ParamType::Real, "0", "s", "time of the first layer", {}, 0.0, {}},
       {"vy", ParamType::Real, "0", "m/s", "initial vertical velocity", {}, {}, {}},
+      {"taper", ParamType::Choice, "none", "",
+       "none: every layer across the band; triangle: layer k of K over the band's width times sqrt(1 - k/K), about its centre",
+       {"none", "triangle"}, {}, {}},
   };
   for (ParamSpec& spec : particle_mix_params()) info.params.push_back(std::move(spec));
   info.create = [](const ParamSet& p) {
@@ -38,6 +41,7 @@ void register_rain(Registry& registry) {
     r.period = p.real("period");
     r.start = p.real("start");
     r.vy = p.real("vy");
+    r.triangle = p.text("taper") == "triangle";
     return std::make_unique<Rain>(r);
   };
   registry.add(std::move(info));
