@@ -96,4 +96,7 @@ add_test(NAME Validation.HeapDiscsTiny
                  --out ${CMAKE_BINARY_DIR}/validation/heap_discs_tiny)
 set_tests_properties(Validation.Elementary Validation.HeapDiscsTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
+# The dip study's statistics against synthetic ensembles of known truth (a few seconds).
+add_test(NAME Validation.ProfileStatistics
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_profiles.py)
 add_subdirectory(fuzz)

@@ -79,3 +79,24 @@ def resample(x, y, grid):
         t = (g - x[k]) / (x[k + 1] - x[k])
         out.append(y[k] + t * (y[k + 1] - y[k]))
     return out
+
+
+def heap_members(contacts):
+    """Ids of the heap: the largest set of particles joined by particle-particle contacts. A stray
+    rolling or bouncing alone on the floor is not the heap (one bounce at the final instant put
+    a 113-grain floor's load 34% above the weight)."""
+    parent = {}
+
+    def root(a):
+        while parent.setdefault(a, a) != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+    for c in contacts:
+        i, j = int(c["i"]), int(c["j"])
+        if i >= 0 and j >= 0:
+            parent[root(i)] = root(j)
+    groups = {}
+    for a in list(parent):
+        groups.setdefault(root(a), set()).add(a)
+    return max(groups.values(), key=len) if groups else set()

@@ -1,0 +1,152 @@
+"""Base-pressure profiles as ensembles over seeds: centring, scaling, the dip statistic with its
+bootstrap interval, and a comparison of two ensembles that can fail.
+
+One run's profile. The floor contacts (x, f) are centred on the heap's load centre
+x_c = sum x f / sum f and scaled by its half-width R (the flank fit of floor.heap_shape):
+u = (x - x_c) / R. They are binned in u with bins of width BIN_U (a box smoothing over that
+fraction of the half-width), one bin centred on u = 0, and normalised by the total load W:
+p(u) = (load in the bin) / (W BIN_U), so that sum p BIN_U = 1 over the whole floor. Then the
+heap is folded about its centre (p(|u|) the mean of u and -u): its two flanks are one
+measurement twice.
+
+The dip. D = 1 - p(0) / max p of the ensemble's mean folded profile, with the bootstrap's 90%
+interval over seeds (resampled with replacement, D computed again each time, the 5th and 95th
+percentiles). D >= 0 by construction, and its maximum is one over noisy bins: on a flat top the
+noise alone makes D > 0, and its interval then excludes 0 far more often than 5% (in synthetic
+ensembles of 8 seeds with 8% noise per bin, a flat top half the heap wide gave 48 "dips" in 100).
+So the verdict comes from the cross-fitted dip D_x: the seeds are split in two halves (alternate
+seeds); where the maximum lies is found on one half and the dip measured there on the other, and
+the other way round, and the two are averaged. A half's noise then cannot choose its own
+maximum. The verdict is "dip" when D_x's bootstrap 90% interval (each half resampled within
+itself) lies above 0. On the same synthetic flat tops it gave 0-3 false dips in 100, and found
+a true dip of 0.2 in 99-100 of 100 (8 seeds, 8% noise; 56-82 with 15%).
+
+Two ensembles. A and B (their seeds independent) differ when any of three permutation tests
+rejects at level ALPHA / 3 (Bonferroni): the folded profiles (T = sum over bins with |u| <= 0.9
+of (mean_A - mean_B)^2 / (se_A^2 + se_B^2)), the half-width R and the height H (T = the squared
+difference of the means over the sum of their squared standard errors). Each p-value is the
+share of relabellings of the pooled seeds with a T at least the observed. A scaled profile cannot
+see a change of width, which is why R and H are tested beside it.
+"""
+import math
+
+import numpy as np
+
+BIN_U = 0.1  # bin width in u = x / R: the smoothing, a tenth of the half-width
+U_MAX = 1.5  # the folded profile covers 0 <= |u| <= U_MAX
+COMPARED_U = 0.9  # the comparison's bins: |u| <= this
+ALPHA = 0.01
+BOOTSTRAP = 4000
+PERMUTATIONS = 4000
+
+
+def folded_bins():
+    """Centres of the folded bins: 0, BIN_U, 2 BIN_U, ... (bin 0 is [-BIN_U/2, BIN_U/2])."""
+    return np.arange(0, U_MAX + 1e-9, BIN_U)
+
+
+def load_centre(floor):
+    """x_c = sum x f / sum f of floor contacts (x, f)."""
+    total = sum(f for _, f in floor)
+    return sum(x * f for x, f in floor) / total
+
+
+def folded_profile(floor, centre, half_width):
+    """p(|u|) of one run, normalised so that the unfolded profile integrates to 1 (see above)."""
+    centres = folded_bins()
+    total = sum(f for _, f in floor)
+    load = np.zeros(2 * len(centres) - 1)  # unfolded bins k = -K..K
+    k_max = len(centres) - 1
+    for x, f in floor:
+        k = math.floor((x - centre) / half_width / BIN_U + 0.5)
+        if -k_max <= k <= k_max:
+            load[k + k_max] += f
+    p = load / (total * BIN_U)
+    folded = 0.5 * (p[k_max:] + p[k_max::-1])
+    return folded
+
+
+def ensemble(profiles):
+    """Mean and standard error over seeds of stacked folded profiles (seeds x bins)."""
+    a = np.asarray(profiles, dtype=float)
+    mean = a.mean(axis=0)
+    se = a.std(axis=0, ddof=1) / math.sqrt(len(a)) if len(a) > 1 else np.zeros(a.shape[1])
+    return mean, se
+
+
+def dip(mean_profile):
+    """D = 1 - p(0) / max p of a (mean) folded profile."""
+    return 1 - mean_profile[0] / max(mean_profile)
+
+
+def _cross_fitted_dip(a):
+    first, second = a[0::2], a[1::2]
+    m1, m2 = first.mean(axis=0), second.mean(axis=0)
+    return 0.5 * ((1 - m2[0] / m2[np.argmax(m1)]) + (1 - m1[0] / m1[np.argmax(m2)]))
+
+
+def dip_with_interval(profiles, rng=None, draws=BOOTSTRAP, level=0.90):
+    """The ensemble's D with its percentile interval, the cross-fitted D_x with its interval, and
+    the verdict from D_x (see above). Profiles in seed order (stacked seeds x bins)."""
+    rng = rng or np.random.default_rng(12345)
+    a = np.asarray(profiles, dtype=float)
+    value = dip(a.mean(axis=0))
+    if len(a) < 4:
+        nan = float("nan")
+        return {"D": float(value), "low": nan, "high": nan, "D_x": nan, "low_x": nan, "high_x": nan,
+                "verdict": "too few seeds"}
+    q = [(1 - level) / 2, (1 + level) / 2]
+    picks = rng.integers(0, len(a), size=(draws, len(a)))
+    low, high = np.quantile([dip(a[p].mean(axis=0)) for p in picks], q)
+    first, second = a[0::2], a[1::2]
+    boot = []
+    for _ in range(draws):
+        resampled = np.empty_like(a)
+        resampled[0::2] = first[rng.integers(0, len(first), len(first))]
+        resampled[1::2] = second[rng.integers(0, len(second), len(second))]
+        boot.append(_cross_fitted_dip(resampled))
+    low_x, high_x = np.quantile(boot, q)
+    return {"D": float(value), "low": float(low), "high": float(high), "D_x": float(_cross_fitted_dip(a)),
+            "low_x": float(low_x), "high_x": float(high_x), "verdict": "dip" if low_x > 0 else "no dip"}
+
+
+def _profile_t(a, b, bins):
+    ma, sa = ensemble(a)
+    mb, sb = ensemble(b)
+    var = sa[bins] ** 2 + sb[bins] ** 2
+    var = np.where(var > 0, var, np.inf)
+    return float(np.sum((ma[bins] - mb[bins]) ** 2 / var))
+
+
+def _scalar_t(a, b):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    var = a.var(ddof=1) / len(a) + b.var(ddof=1) / len(b)
+    return float((a.mean() - b.mean()) ** 2 / var) if var > 0 else (0.0 if a.mean() == b.mean() else math.inf)
+
+
+def _permutation_p(a, b, statistic, rng, draws):
+    pooled = np.concatenate([np.asarray(a, float), np.asarray(b, float)])
+    observed = statistic(pooled[:len(a)], pooled[len(a):])
+    hits = 1  # the observed labelling counts as one of the relabellings
+    for _ in range(draws):
+        order = rng.permutation(len(pooled))
+        hits += statistic(pooled[order[:len(a)]], pooled[order[len(a):]]) >= observed
+    return observed, hits / (draws + 1)
+
+
+def compare(a, b, rng=None, draws=PERMUTATIONS, alpha=ALPHA):
+    """a, b: lists of runs, each {"profile": folded profile, "half_width": R, "height": H}.
+    Returns the three tests' statistics and p-values, and whether the ensembles differ."""
+    rng = rng or np.random.default_rng(54321)
+    bins = folded_bins() <= COMPARED_U + 1e-9
+    tests = {
+        "profile": _permutation_p([r["profile"] for r in a], [r["profile"] for r in b],
+                                  lambda x, y: _profile_t(x, y, bins), rng, draws),
+        "half_width": _permutation_p([r["half_width"] for r in a], [r["half_width"] for r in b],
+                                     _scalar_t, rng, draws),
+        "height": _permutation_p([r["height"] for r in a], [r["height"] for r in b], _scalar_t, rng, draws),
+    }
+    out = {name: {"T": t, "p": p, "rejects": p < alpha / len(tests)} for name, (t, p) in tests.items()}
+    out["differ"] = any(v["rejects"] for v in out.values() if isinstance(v, dict))
+    out["alpha"] = alpha
+    return out
