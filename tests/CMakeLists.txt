@@ -99,4 +99,12 @@ set_tests_properties(Validation.Elementary Validation.HeapDiscsTiny PROPERTIES
 # The dip study's statistics against synthetic ensembles of known truth (a few seconds).
 add_test(NAME Validation.ProfileStatistics
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_profiles.py)
+# The dip study's pipeline on a tiny ensemble (4 seeds of 200 heptagons for each construction):
+# runs, the skip of finished runs on a second call, the statistics and the report. The study
+# itself is `validation/run dip` (validation/README.md).
+add_test(NAME Validation.DipTiny
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_dip_tiny.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/dip_tiny)
+set_tests_properties(Validation.DipTiny PROPERTIES
+  ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
 add_subdirectory(fuzz)

@@ -1,0 +1,274 @@
+"""Suite dip: the paper's pressure dip as an ensemble over seeds, for two constructions.
+
+point: validation/cases/dip_point.case, the paper's heap poured from a point source.
+rain:  validation/cases/dip_rain.case, the same particles at the same rate rained over a band
+       that narrows as sqrt(1 - t/T) (rain taper triangle) from 0.6 of the pour's half-width
+       to nothing, so that a constant flux raises a triangle by horizontal layers (see RAIN_BAND).
+
+Each run's floor contacts become a folded profile p(|x - x_c| / R), normalised by the total load
+(profiles.py). Per construction: the mean profile with its standard error over seeds, and the
+dip D = 1 - p(0) / max p of the mean with its bootstrap 90% interval; "dip" when it excludes 0.
+Stated before the runs: the verdict is that interval; the rain's heap must match the pour's
+height and half-width within 10% for the two constructions to be compared at all; each run's
+floor must carry its particles' weight within 2% (the heap is at rest).
+
+A finished run is recorded in OUT/measured/SOURCE_seedN.json: what it ran (the case file's
+SHA-256 and the variables), the polydem version, state hash and clock, and its measurement with
+the heap's floor contacts. These records are small and committed, so that a study spread over
+sessions or machines goes on where it was: a run whose record matches is skipped. A run stopped
+half-way resumes from its newest checkpoint in OUT/runs/SOURCE/seedN/ (not committed), and one
+whose case or variables changed starts again. After a change of the engine's physics, delete
+OUT/measured/ (the records cannot tell).
+"""
+import concurrent.futures
+import hashlib
+import json
+import math
+import pathlib
+import shutil
+import statistics
+import subprocess
+import sys
+
+from . import profiles, runner
+from .common import VALIDATION, RunFailed, polydem_binary, read_csv, run_logged, write_csv
+from .floor import heap_members, heap_shape
+
+CASES = {"point": VALIDATION / "cases" / "dip_point.case", "rain": VALIDATION / "cases" / "dip_rain.case"}
+# The rain's band starts RAIN_BAND times the pour's half-width R_POUR wide on each side, at N
+# particles R_POUR sqrt(N / 4500) (a 2D heap's area grows as N). Grains landing near the band's
+# ends roll outwards to the angle of repose, so a band as wide as the heap builds a wider, lower
+# one. Chosen from pilots (2026-12-22, validation/README.md): the pour's R is 0.90 m at 4500
+# (one seed) and 0.419 +- 0.008 m at 1000 (4 seeds); rain bands of 0.6 and 0.8 R at 1000 gave
+# heaps 1.02 and 0.93 times the pour's height and 1.04 and 1.02 times its half-width.
+R_POUR = 0.90
+RAIN_BAND = 0.6
+SHAPE_TOLERANCE = 0.10
+WEIGHT_TOLERANCE = 0.02
+CHECKPOINT_EVERY = 100000  # steps: 2 s of a heap's time, a few minutes of a 4500-grain run
+
+
+def case_variables():
+    """The names both dip cases declare with `variable` lines."""
+    names = [set(line.split()[1] for line in path.read_text().splitlines() if line.startswith("variable "))
+             for path in CASES.values()]
+    return set.intersection(*names)
+
+
+def study_variables(particles, seed, extra):
+    """The cases' variables for N particles: lengths scale as sqrt(N / 4500) (a 2D heap's area
+    grows as N), the launch speed as the square root of the drop's height."""
+    scale = math.sqrt(particles / 4500)
+    variables = {"seed": seed, "count": particles, "half": round(RAIN_BAND * R_POUR * scale, 4), "drop": round(0.6 * scale, 4),
+                 "vy": round(-1.5 * math.sqrt(scale), 4)}
+    variables.update(extra)
+    return {k: str(v) for k, v in variables.items()}
+
+
+def run_key(source, variables):
+    text = CASES[source].read_bytes()
+    return {"case": CASES[source].name, "case_sha256": hashlib.sha256(text).hexdigest(), "variables": variables}
+
+
+def run_one(source, variables, directory, record_path, threads):
+    """Runs (or resumes, or skips) one seed of one construction; returns its record."""
+    directory, record_path = pathlib.Path(directory), pathlib.Path(record_path)
+    key = run_key(source, variables)
+    if record_path.exists():
+        record = json.loads(record_path.read_text())
+        if {k: record.get(k) for k in key} == key:
+            return {**record, "skipped": True}
+    if runner.ANALYSE_ONLY:
+        raise RunFailed(f"--analyse-only: no record of a finished run in {record_path}")
+    started = directory / "started.json"
+    resume = (started.exists() and json.loads(started.read_text()) == key
+              and any((directory / "raw" / "checkpoint").glob("*.ckpt")))
+    if not resume:
+        shutil.rmtree(directory, ignore_errors=True)  # nothing of another run may be read as this one's
+        directory.mkdir(parents=True)
+        started.write_text(json.dumps(key))
+    argv = [polydem_binary(), "run", CASES[source], "--out", directory / "raw", "--threads", threads, "--quiet",
+            "--checkpoint-every", CHECKPOINT_EVERY] + (["--resume"] if resume else [])
+    for k, v in variables.items():
+        argv += ["-var", k, v]
+    wall = run_logged(argv, directory, "run.log" if not resume else "resume.log")
+    summary = json.loads((directory / "raw" / "summary.json").read_text())
+    if summary.get("interrupted") or not summary.get("settled", True):
+        raise RunFailed(f"{directory}: the run ended without settling (summary.json: interrupted "
+                        f"{summary.get('interrupted')}, settled {summary.get('settled')}, "
+                        f"t = {summary.get('time')} s)")
+    version = subprocess.run([str(polydem_binary()), "--version"], capture_output=True, text=True).stdout.strip()
+    record = {**key, "polydem": version, "state_hash": summary["state_hash"], "steps": summary["steps"],
+              "settled_time": summary.get("settled_time"), "threads": summary["threads"],
+              "wall": wall, "resumed": resume, **measure(directory)}
+    record_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = record_path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(record) + "\n")
+    tmp.replace(record_path)
+    return {**record, "skipped": False}
+
+
+def measure(directory):
+    """One finished run: its heap's folded profile, shape and load."""
+    raw = pathlib.Path(directory) / "raw"
+    contacts = read_csv(raw / "contacts.csv")
+    heap = heap_members(contacts)
+    floor = []
+    for c in contacts:  # the force on body j; the floor is body -1
+        if int(c["i"]) == -1 and int(c["j"]) in heap:
+            floor.append((c["x"], c["fy"]))
+        elif int(c["j"]) == -1 and int(c["i"]) in heap:
+            floor.append((c["x"], -c["fy"]))
+    particles = [p for p in read_csv(raw / "particles.csv") if int(p["id"]) in heap]
+    if not particles or not floor:
+        raise ValueError("no heap: no particles in contact with each other and the floor")
+    shape = heap_shape([(p["x"], p["y"], p["radius"]) for p in particles], 0.02)
+    density = 2500.0
+    weight = 9.81 * density * sum(p["area"] for p in particles)
+    load = sum(f for _, f in floor)
+    centre = profiles.load_centre(floor)
+    return {"floor": floor, "profile": profiles.folded_profile(floor, centre, shape["half_width"]).tolist(),
+            "half_width": shape["half_width"], "height": shape["height"], "angle_deg": shape["angle_deg"],
+            "load_centre": centre, "floor_over_weight": load / weight, "particles": len(particles),
+            "strays": len(read_csv(raw / "particles.csv")) - len(particles)}
+
+
+def run(directory, codes, processes, jobs, seeds, particles, sources=("point", "rain"), variables=None):
+    """The suite. `processes`: threads per run; `jobs`: runs at once."""
+    directory = pathlib.Path(directory)
+    variables = variables or {}
+    tasks = [(source, seed) for source in sources for seed in range(1, seeds + 1)]
+    outcome, measured = {}, {s: [] for s in sources}
+
+    def one(task):
+        source, seed = task
+        record = run_one(source, study_variables(particles, seed, variables), directory / source / f"seed{seed}",
+                         directory.parent / "measured" / f"{source}_seed{seed}.json", processes)
+        print(f"dip: {source} seed {seed} {'kept' if record['skipped'] else 'done'} ({record['wall']:.0f} s)",
+              file=sys.stderr, flush=True)
+        return record
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {pool.submit(one, t): t for t in tasks}
+        for future in concurrent.futures.as_completed(futures):
+            task = futures[future]
+            try:
+                outcome[task] = future.result()
+            except (RunFailed, OSError, ValueError, KeyError, ZeroDivisionError) as e:
+                outcome[task] = {"error": f"{type(e).__name__}: {e}" if not isinstance(e, RunFailed) else str(e)}
+
+    results, runs = [], []
+    for source, seed in tasks:
+        case = f"dip_{source}_seed{seed}"
+        o = outcome[(source, seed)]
+        if "error" in o:
+            runs.append({"case": case, "code": "polydem", "error": o["error"]})
+            results.append({"case": case, "code": "polydem", "metric": "run", "value": None, "reference": None,
+                            "tolerance": None, "pass": False, "error": o["error"]})
+            continue
+        runs.append({"case": case, "code": "polydem", "wall": o["wall"], "skipped": o["skipped"],
+                     "threads": o["threads"], "state_hash": o["state_hash"]})
+        measured[source].append({"seed": seed, **o})
+    stats = {}
+    for source, ms in measured.items():
+        if not ms:
+            continue
+        worst = max(abs(m["floor_over_weight"] - 1) for m in ms)
+        results.append({"case": f"dip_{source}", "code": "polydem", "metric": "floor_over_weight_worst",
+                        "value": worst, "reference": 0.0, "tolerance": WEIGHT_TOLERANCE,
+                        "pass": bool(worst <= WEIGHT_TOLERANCE)})
+        d = profiles.dip_with_interval([m["profile"] for m in ms])
+        stats[source] = d
+        results.append({"case": f"dip_{source}", "code": "polydem", "metric": "dip_D", "value": d["D"],
+                        "reference": 0.0, "tolerance": None, "interval_90": [d["low"], d["high"]],
+                        "seeds": len(ms), "pass": True, "reported": True})
+        results.append({"case": f"dip_{source}", "code": "polydem", "metric": "dip_D_cross_fitted", "value": d["D_x"],
+                        "reference": 0.0, "tolerance": None, "interval_90": [d["low_x"], d["high_x"]],
+                        "verdict": d["verdict"], "seeds": len(ms), "pass": True, "reported": True})
+        for metric in ("height", "half_width", "angle_deg"):
+            v = [m[metric] for m in ms]
+            results.append({"case": f"dip_{source}", "code": "polydem", "metric": metric + "_mean",
+                            "value": statistics.mean(v), "reference": None, "tolerance": None,
+                            "standard_error": standard_error(v), "pass": True, "reported": True})
+    if measured.get("point") and measured.get("rain"):
+        for metric in ("height", "half_width"):
+            ratio = (statistics.mean(m[metric] for m in measured["rain"])
+                     / statistics.mean(m[metric] for m in measured["point"]))
+            results.append({"case": "dip_rain_vs_point", "code": "polydem", "metric": f"rain_over_point_{metric}",
+                            "value": ratio, "reference": 1.0, "tolerance": SHAPE_TOLERANCE,
+                            "pass": bool(abs(ratio - 1) <= SHAPE_TOLERANCE)})
+        if len(measured["point"]) > 1 and len(measured["rain"]) > 1:
+            c = profiles.compare(measured["point"], measured["rain"])
+            for name in ("profile", "half_width", "height"):
+                results.append({"case": "dip_rain_vs_point", "code": "polydem", "metric": f"differ_{name}_p",
+                                "value": c[name]["p"], "reference": None, "tolerance": c["alpha"] / 3,
+                                "verdict": "differ" if c[name]["rejects"] else "same", "pass": True,
+                                "reported": True})
+    out = directory.parent
+    write_profiles(out, measured)
+    extra = {"findings": [findings(measured, stats)], "plots": [plot(out, measured, stats)], "sources": list(sources),
+             "variables": variables}
+    return results, runs, extra
+
+
+def standard_error(values):
+    return statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else float("nan")
+
+
+def write_profiles(out, measured):
+    rows = []
+    for source, ms in measured.items():
+        for m in ms:
+            for u, p in zip(profiles.folded_bins(), m["profile"]):
+                rows.append((source, m["seed"], round(float(u), 10), p))
+    write_csv(out / "profiles.csv", ["source", "seed", "abs_x_over_R", "p_over_load"], rows)
+
+
+def findings(measured, stats):
+    lines = ["### dip: the mean folded profile's dip D = 1 - p(0)/max p, with its bootstrap 90% interval over seeds",
+             "", f"Profiles centred on each heap's load centre, scaled by its half-width R, binned in bins of "
+             f"{profiles.BIN_U} R (the smoothing), folded about the centre, normalised by the total load.", "",
+             "| construction | seeds | D | 90% interval | D cross-fitted | 90% interval | verdict | height H (m) | "
+             "half-width R (m) | angle (deg) | floor / weight |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for source, ms in measured.items():
+        if not ms:
+            continue
+        d = stats[source]
+
+        def ms_(key):
+            v = [m[key] for m in ms]
+            return f"{statistics.mean(v):.4g} +- {standard_error(v):.2g}"
+        lines.append(f"| {source} | {len(ms)} | {d['D']:.3f} | [{d['low']:.3f}, {d['high']:.3f}] | {d['D_x']:.3f} | "
+                     f"[{d['low_x']:.3f}, {d['high_x']:.3f}] | {d['verdict']} | "
+                     f"{ms_('height')} | {ms_('half_width')} | {ms_('angle_deg')} | {ms_('floor_over_weight')} |")
+    lines += ["", "(+- : standard error over seeds. The verdict is the cross-fitted dip's: its interval above 0. "
+              "The plain D's maximum is chosen on the same noisy bins, so its interval is reported, not judged: "
+              "validation/suite/profiles.py says why.)"]
+    return "\n".join(lines)
+
+
+def plot(out, measured, stats):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    u = profiles.folded_bins()
+    for source, ms in measured.items():
+        if not ms:
+            continue
+        mean, se = profiles.ensemble([m["profile"] for m in ms])
+        d = stats[source]
+        line, = ax.plot(u, mean, marker="o", ms=3, label=f"{source} ({len(ms)} seeds): D = {d['D']:.2f}, "
+                        f"cross-fitted {d['D_x']:.2f} [{d['low_x']:.2f}, {d['high_x']:.2f}]: {d['verdict']}")
+        ax.fill_between(u, mean - se, mean + se, color=line.get_color(), alpha=0.25)
+    ax.set_xlabel("|x - x_c| / R   (x_c: the load centre, R: the heap's half-width)")
+    ax.set_ylabel("p R / W   (W: the total load)")
+    ax.set_title(f"dip: base pressure, mean +- standard error over seeds (bins of {profiles.BIN_U} R)")
+    ax.set_xlim(0, profiles.U_MAX)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "profiles.png", dpi=120)
+    plt.close(fig)
+    return "profiles.png"
