@@ -86,18 +86,28 @@ TEST(Hooke, DampingGammaNOnTheFloorGivesTheAnalyticRestitution) {
   }
 }
 
-TEST(Hooke, DampingGammaNBetweenUnequalDiscsUsesTheReducedMass) {
-  const double kn = 1e6, gamma_n = 1000;
-  auto run = setup("hooke kn 1e6 damping 1000 friction 0.5", 1e-6);
+// A disc of radius 1 cm at 1 m/s meets one of 2 cm at -0.5 m/s head-on; the velocities after.
+struct HeadOn {
+  double ma, mb, va, vb;
+};
+
+HeadOn head_on_collision(const std::string& force_line) {
+  auto run = setup(force_line, 1e-6);
   World& w = run->world();
   const std::size_t a = add_disc(w, 0.01, Vec2(-0.0101, 0), Vec2(1, 0));
   const std::size_t b = add_disc(w, 0.02, Vec2(0.0201, 0), Vec2(-0.5, 0));
-  const double ma = w.bodies.mass[a], mb = w.bodies.mass[b];
   run->sim->run(20000, 20000, nullptr);
-  ASSERT_TRUE(w.contacts.size() == 0 || !w.contacts.records()[0].touching) << "still in contact";
-  const double e = analytic_restitution(gamma_n, kn, ma * mb / (ma + mb));
-  const double separation_speed = w.bodies.velocity[b].x() - w.bodies.velocity[a].x();
-  EXPECT_NEAR(separation_speed, e * 1.5, 1e-3 * e * 1.5);
+  EXPECT_TRUE(w.contacts.size() == 0 || !w.contacts.records()[0].touching) << "still in contact";
+  EXPECT_EQ(w.bodies.velocity[a].y(), 0.0);
+  EXPECT_EQ(w.bodies.omega[a], 0.0);  // central collision: no spin
+  return {w.bodies.mass[a], w.bodies.mass[b], w.bodies.velocity[a].x(), w.bodies.velocity[b].x()};
+}
+
+TEST(Hooke, DampingGammaNBetweenUnequalDiscsUsesTheReducedMass) {
+  const double kn = 1e6, gamma_n = 1000;
+  const HeadOn h = head_on_collision("hooke kn 1e6 damping 1000 friction 0.5");
+  const double e = analytic_restitution(gamma_n, kn, h.ma * h.mb / (h.ma + h.mb));
+  EXPECT_NEAR(h.vb - h.va, e * 1.5, 1e-3 * e * 1.5);
 }
 
 TEST(Hooke, BounceRestitutionConvergesWithTheTimeStep) {
@@ -118,23 +128,14 @@ TEST(Hooke, TextbookRestitutionWouldBeWrongUnderClipping) {
 }
 
 TEST(Hooke, HeadOnCollisionOfUnequalDiscs) {
-  const double e = 0.7;
-  auto run = setup("hooke kn 1e6 restitution 0.7 friction 0.5", 1e-6);
-  World& w = run->world();
-  const std::size_t a = add_disc(w, 0.01, Vec2(-0.0101, 0), Vec2(1, 0));
-  const std::size_t b = add_disc(w, 0.02, Vec2(0.0201, 0), Vec2(-0.5, 0));
-  const double ma = w.bodies.mass[a], mb = w.bodies.mass[b];
-  run->sim->run(20000, 20000, nullptr);
-  ASSERT_TRUE(w.contacts.size() == 0 || !w.contacts.records()[0].touching) << "still in contact";
-  const double va = 1, vb = -0.5;
-  const double expect_a = (ma * va + mb * vb - mb * e * (va - vb)) / (ma + mb);
-  const double expect_b = (ma * va + mb * vb + ma * e * (va - vb)) / (ma + mb);
-  EXPECT_NEAR(w.bodies.velocity[a].x(), expect_a, 1e-3 * std::abs(expect_a));
-  EXPECT_NEAR(w.bodies.velocity[b].x(), expect_b, 1e-3 * std::abs(expect_b));
+  const double e = 0.7, va = 1, vb = -0.5;
+  const HeadOn h = head_on_collision("hooke kn 1e6 restitution 0.7 friction 0.5");
+  const double expect_a = (h.ma * va + h.mb * vb - h.mb * e * (va - vb)) / (h.ma + h.mb);
+  const double expect_b = (h.ma * va + h.mb * vb + h.ma * e * (va - vb)) / (h.ma + h.mb);
+  EXPECT_NEAR(h.va, expect_a, 1e-3 * std::abs(expect_a));
+  EXPECT_NEAR(h.vb, expect_b, 1e-3 * std::abs(expect_b));
   // Momentum is conserved to rounding: the two bodies get equal and opposite forces.
-  EXPECT_NEAR(ma * w.bodies.velocity[a].x() + mb * w.bodies.velocity[b].x(), ma * va + mb * vb, 1e-12);
-  EXPECT_EQ(w.bodies.velocity[a].y(), 0.0);
-  EXPECT_EQ(w.bodies.omega[a], 0.0);  // central collision: no spin
+  EXPECT_NEAR(h.ma * h.va + h.mb * h.vb, h.ma * va + h.mb * vb, 1e-12);
 }
 
 // Discs with random positions bouncing in a closed box under gravity, no damping, no friction:

@@ -13,9 +13,14 @@
 namespace polydem {
 namespace {
 
-// x'' = -omega^2 x from x = 1, v = 0 over one period with `steps` steps, the force evaluated at
-// the predicted position as the engine does; returns |x(T) - 1| + |v(T)| / omega.
-double oscillator_error(Integrator& integrator, int steps, bool exact_start) {
+// Where x'' = -omega^2 x from x = 1, v = 0 ends after one period.
+struct OscillatorEnd {
+  double x, v;
+};
+
+// One period with `steps` steps, the force evaluated at the predicted position as the engine
+// does; `exact_start`: the derivatives of cos(omega t) at 0, else the integrator's own start.
+OscillatorEnd oscillate(Integrator& integrator, int steps, bool exact_start) {
   World w;
   test::add_disc(w, 0.1, Vec2(1, 0));
   const double omega = 2 * M_PI, m = w.bodies.mass[0];
@@ -24,7 +29,7 @@ double oscillator_error(Integrator& integrator, int steps, bool exact_start) {
   auto force = [&] { w.bodies.force[0] = -omega * omega * m * w.bodies.position[0]; };
   force();
   auto& d = w.bodies.position_derivatives[0];
-  if (exact_start) {  // the derivatives of cos(omega t) at 0
+  if (exact_start) {
     d[0] = Vec2(-omega * omega, 0);
     d[1] = Vec2(0, 0);
     d[2] = Vec2(std::pow(omega, 4), 0);
@@ -35,7 +40,13 @@ double oscillator_error(Integrator& integrator, int steps, bool exact_start) {
     force();
     integrator.correct(w, tasks);
   }
-  return std::abs(w.bodies.position[0].x() - 1) + std::abs(w.bodies.velocity[0].x()) / omega;
+  return {w.bodies.position[0].x(), w.bodies.velocity[0].x()};
+}
+
+// |x(T) - 1| + |v(T)| / omega.
+double oscillator_error(Integrator& integrator, int steps, bool exact_start) {
+  const OscillatorEnd end = oscillate(integrator, steps, exact_start);
+  return std::abs(end.x - 1) + std::abs(end.v) / (2 * M_PI);
 }
 
 double measured_order(Integrator& integrator, int coarse_steps) {
@@ -65,10 +76,6 @@ TEST(Gear, ConvergenceOrderOnTheHarmonicOscillator) {
 // only its order, is checked: c0 = 1/5 for 1/6 at order 3 doubles the error and keeps the order.
 // What the twin does not check: the engine's start from the force alone (start()), bodies'
 // angles (the same code as positions), and fixed bodies.
-struct OscillatorEnd {
-  double x, v;
-};
-
 OscillatorEnd textbook_gear_oscillator(int order, int steps) {
   static const std::vector<std::vector<double>> kBook = {
       {0, 1, 1},
@@ -101,32 +108,12 @@ OscillatorEnd textbook_gear_oscillator(int order, int steps) {
   return {r[0], r[1] / h};
 }
 
-// The engine's Gear on the same oscillator, from the same exact start.
-OscillatorEnd engine_gear_oscillator(int order, int steps) {
-  World w;
-  test::add_disc(w, 0.1, Vec2(1, 0));
-  const double omega = 2 * M_PI, m = w.bodies.mass[0];
-  w.dt = 1.0 / steps;
-  SerialTaskSystem tasks;
-  GearIntegrator gear(order);
-  auto& d = w.bodies.position_derivatives[0];
-  d[0] = Vec2(-omega * omega, 0);
-  d[1] = Vec2(0, 0);
-  d[2] = Vec2(std::pow(omega, 4), 0);
-  d[3] = Vec2(0, 0);
-  for (int k = 0; k < steps; ++k) {
-    gear.predict(w, tasks);
-    w.bodies.force[0] = -omega * omega * m * w.bodies.position[0];
-    gear.correct(w, tasks);
-  }
-  return {w.bodies.position[0].x(), w.bodies.velocity[0].x()};
-}
-
 TEST(Gear, ErrorConstantOfEachOrderIsTheTextbookMethods) {
   for (int order = 2; order <= 5; ++order)
     for (int steps : {50, 200}) {
       const OscillatorEnd book = textbook_gear_oscillator(order, steps);
-      const OscillatorEnd engine = engine_gear_oscillator(order, steps);
+      GearIntegrator gear(order);
+      const OscillatorEnd engine = oscillate(gear, steps, true);
       const double book_error = std::abs(book.x - 1) + std::abs(book.v) / (2 * M_PI);
       const double engine_error = std::abs(engine.x - 1) + std::abs(engine.v) / (2 * M_PI);
       ASSERT_GT(book_error, 1e-11) << "order " << order << ": the error must stand above rounding";
