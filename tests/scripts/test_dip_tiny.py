@@ -67,7 +67,9 @@ if summary_path.exists():
     for name in ("report.md", "profiles.png", "profiles.csv"):
         check((out / name).exists() and (out / name).stat().st_size > 0, f"no {name}")
 
-    second = subprocess.run(argv, capture_output=True, text=True)
+    # The second call names --out relative to its working directory, as a user typing it would.
+    relative = argv[:-1] + [out.name]
+    second = subprocess.run(relative, capture_output=True, text=True, cwd=out.parent)
     kept = second.stderr.count(" kept ")
     check(kept == 8, f"the second call kept {kept} of 8 finished runs:\n{second.stderr[-2000:]}")
     again = json.loads(summary_path.read_text())

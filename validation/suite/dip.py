@@ -135,9 +135,11 @@ def measure(directory):
 
 def run(directory, codes, processes, jobs, seeds, particles, sources=("point", "rain"), variables=None):
     """The suite. `processes`: threads per run; `jobs`: runs at once."""
-    directory = pathlib.Path(directory)
+    directory = pathlib.Path(directory).resolve()  # polydem runs in each run's own directory
     variables = variables or {}
-    tasks = [(source, seed) for source in sources for seed in range(1, seeds + 1)]
+    # Seed by seed, both constructions of a seed together, so that a study stopped early has as
+    # many seeds of each.
+    tasks = [(source, seed) for seed in range(1, seeds + 1) for source in sources]
     outcome, measured = {}, {s: [] for s in sources}
 
     def one(task):
