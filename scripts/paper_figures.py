@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """Turn a heap run's output directory into PNG figures like figures 4-10 of the paper.
 
+    paper_figures.py RUN_DIR [--out DIR]             one run: every figure
+    paper_figures.py RUN_DIR RUN_DIR... --out DIR     an ensemble (seeds): the base pressure only
+
 Reads RUN_DIR/{particles,outlines,contacts,base_pressure,stress}.csv and summary.json and
 writes into the output directory (default RUN_DIR/figures):
 
@@ -8,11 +11,17 @@ writes into the output directory (default RUN_DIR/figures):
   force_network.png           fig 5   contact force network
   stress_axes.png             fig 6   principal stress axes per cell
   stress_angle_by_layer.png   fig 7   major-axis angle against x, one curve per layer
-  base_pressure.png           fig 8   pressure on the floor, centre / max ratio
+  base_pressure.png           fig 8   pressure on the floor: the probe's bins, and the dip
+                                      study's profile (centred on the load, in bins of 0.1 R)
   isobars.png                 fig 9   contours of sigma_yy (sigma_zz of the paper)
   force_angles.png            fig 10  polar histogram of contact normal directions
   area_histogram.png          fig 10  histogram of particle areas
-  figures.json                the numbers shown (particles, contacts, pressure ratio, ...)
+  figures.json                the numbers shown (particles, contacts, the load centre, the
+                              half-width, the dip D, ...)
+
+Given several RUN_DIRs (an ensemble over seeds), base_pressure.png shows their mean folded
+profile +- standard error, with D's bootstrap interval and the verdict of validation/run dip
+(scripts/pressure_profile.py, validation/suite/profiles.py), and figures.json their numbers.
 
 Only numpy and matplotlib (Debian: apt-get install -y python3-numpy python3-matplotlib).
 Exit status: 0 done (figures that cannot be drawn from the data are skipped and listed);
@@ -21,8 +30,6 @@ needed file missing or unreadable.
 """
 
 import argparse
-import csv
-import json
 import os
 import sys
 import traceback
@@ -37,88 +44,18 @@ from matplotlib.colors import ListedColormap, Normalize  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
-PROG = "paper_figures.py"
+import pressure_profile  # noqa: E402  (beside this script)
+from run_tables import (PROG, fail, ids, make_out, read_contacts, read_csv, read_particles, read_summary,  # noqa: E402
+                        run_label, run_paths, warn, write_json)
+
+
 WIDTH_IN, DPI = 16.0, 100  # 1600 px wide
 SKIPPED = []  # "file: reason" for every figure not written
-
-
-def fail(message):
-    print(f"{PROG}: error: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def warn(message):
-    print(f"{PROG}: warning: {message}", file=sys.stderr)
 
 
 def skip(name, reason):
     SKIPPED.append(f"{name}: {reason}")
     print(f"skipped {name}: {reason}")
-
-
-# ---------------------------------------------------------------------------------------------
-# Reading
-
-
-def read_csv(path, required, optional=()):
-    """Columns by name -> float arrays (length 0 for a header-only table).
-
-    Columns are found by name so that the writer may add or reorder columns freely.
-    """
-    name = os.path.basename(path)
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as f:
-            reader = csv.reader(f)
-            header = [h.strip() for h in next(reader, [])]
-            if not header:
-                fail(f"{path}: empty file, expected the header {','.join(required)}")
-            missing = [c for c in required if c not in header]
-            if missing:
-                fail(f"{path}: missing column(s) {','.join(missing)} "
-                     f"(header is {','.join(header)})")
-            wanted = list(required) + [c for c in optional if c in header]
-            idx = [header.index(c) for c in wanted]
-            rows = []
-            for lineno, row in enumerate(reader, start=2):
-                if not any(s.strip() for s in row):
-                    continue  # tolerate blank lines, e.g. a trailing one
-                try:
-                    rows.append([float(row[i]) for i in idx])
-                except (ValueError, IndexError):
-                    fail(f"{path}:{lineno}: expected {len(header)} numbers, got {','.join(row)}")
-    except OSError as e:
-        fail(f"cannot read {path}: {e.strerror}")
-    data = np.array(rows, dtype=float).reshape(-1, len(wanted))
-    table = {c: data[:, k] for k, c in enumerate(wanted)}
-    table["_name"] = name
-    table["_rows"] = data.shape[0]
-    return table
-
-
-def ids(column):
-    return np.rint(column).astype(np.int64)
-
-
-def read_summary(path):
-    """summary.json only feeds the titles: a missing or broken one is a warning."""
-    if not os.path.isfile(path):
-        warn(f"{path} not found; titles will not show the run")
-        return {}
-    try:
-        with open(path, encoding="utf-8") as f:
-            summary = json.load(f)
-        return summary if isinstance(summary, dict) else {}
-    except (OSError, ValueError) as e:
-        warn(f"cannot read {path}: {e}; titles will not show the run")
-        return {}
-
-
-def run_label(summary, run_dir):
-    parts = [os.path.basename(os.path.normpath(run_dir))]
-    for key in ("particles", "steps", "state_hash"):
-        if key in summary:
-            parts.append(f"{key} {summary[key]}")
-    return ",  ".join(parts)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -397,59 +334,16 @@ def fig_stress_angle(ctx):
     return save(fig, name, ctx)
 
 
-def smooth3(p):
-    """Running mean over 3 bins; the end bins average the 2 bins they have."""
-    if p.size < 2:
-        return p.copy()
-    ones = np.ones(3)
-    return np.convolve(p, ones, "same") / np.convolve(np.ones_like(p), ones, "same")
-
-
-def pressure_ratio(B, x0):
-    """p(heap centre) / max(p), both from the smoothed profile; None if undefined."""
-    if B["_rows"] == 0 or x0 is None:
-        return None
-    order = np.argsort(B["x"])
-    x, ps = B["x"][order], smooth3(B["p"][order])
-    if not np.max(ps) > 0:
-        return None
-    if not x[0] <= x0 <= x[-1]:
-        warn(f"heap centre x = {x0:.4g} m lies outside the pressure bins; using the end bin")
-    return float(np.interp(x0, x, ps) / np.max(ps))
-
-
 def fig_base_pressure(ctx):
-    name, B = "base_pressure.png", ctx["B"]
+    name, B, study = "base_pressure.png", ctx["B"], ctx["study"]
     if B["_rows"] == 0:
         return skip(name, "base_pressure.csv has no rows")
-    order = np.argsort(B["x"])
-    x, p, n = B["x"][order], B["p"][order], B["contacts"][order]
-    ps = smooth3(p)
-    x0, ratio = ctx["heap_centre_x"], ctx["ratio"]
+    if study is None:
+        return skip(name, ctx["study_reason"])
     fig = plt.figure(figsize=(WIDTH_IN, 7), dpi=DPI, layout="constrained")
-    ax = fig.add_subplot()
-    twin = ax.twinx()  # floor contacts per bin: tells a real dip from a gap in the floor
-    twin.step(x, n, where="mid", color="0.6", lw=0.8, label="floor contacts per bin")
-    twin.set_ylabel("mean number of floor contacts per bin", color="0.4")
-    twin.set_ylim(bottom=0)
-    ax.set_zorder(twin.get_zorder() + 1)
-    ax.patch.set_visible(False)
-    ax.plot(x, p, "o-", color="tab:blue", ms=4, lw=0.8, label="p per bin")
-    smooth_label = "running mean over 3 bins"
-    if ratio is not None:
-        smooth_label += f", centre / max = {ratio:.2f}"
-    ax.plot(x, ps, "-", color="tab:red", lw=2.5, label=smooth_label)
-    if x0 is not None:
-        ax.axvline(x0, color="k", ls="--", lw=1, label=f"heap centre x = {x0:.4g} m")
-        ax.plot([x0], [np.interp(x0, x, ps)], "kD", ms=7)
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("pressure on the floor p (Pa)")
-    ax.set_ylim(bottom=min(0.0, float(np.min(p))))
-    handles = ax.get_legend_handles_labels()[0] + twin.get_legend_handles_labels()[0]
-    ax.legend(handles=handles, loc="upper right")
-    ax.grid(alpha=0.3)
-    ratio_text = f"centre / max = {ratio:.2f}" if ratio is not None else "centre / max n/a"
-    ax.set_title(f"Pressure on the floor, {x.size} bins; {ratio_text} (fig. 8)")
+    title = pressure_profile.draw_run(fig, B, study)
+    fig.axes[0].set_title("Pressure on the floor (fig. 8), the probe's bins")
+    fig.axes[1].set_title(title, fontsize=10)
     return save(fig, name, ctx)
 
 
@@ -546,42 +440,63 @@ FIGURES = [fig_pile, fig_force_network, fig_stress_axes, fig_stress_angle, fig_b
 # ---------------------------------------------------------------------------------------------
 
 
+def ensemble(run_dirs, out):
+    """Several runs: the base pressure's mean +- standard error, and figures.json."""
+    measured, per_run = [], []
+    for run_dir in run_dirs:
+        path = run_paths(run_dir)
+        missing = [path[n] for n in ("particles", "contacts") if not os.path.isfile(path[n])]
+        if missing:
+            fail("missing input file(s): " + ", ".join(missing))
+        m, reason = pressure_profile.measure(read_particles(path["particles"]), read_contacts(path["contacts"]))
+        if m is None:
+            fail(f"{run_dir}: {reason}")
+        measured.append(m)
+        per_run.append({"run": run_dir, "load_centre_x": m["load_centre_x"], "half_width": m["half_width"],
+                        "height": m["height"], "dip_D": m["dip_D"], "strays": m["strays"]})
+    make_out(out)
+    fig = plt.figure(figsize=(WIDTH_IN * 0.6, 7), dpi=DPI, layout="constrained")
+    d, title = pressure_profile.draw_ensemble(fig, measured)
+    fig.axes[0].set_title(f"Pressure on the floor, {len(measured)} runs (fig. 8): {title}")
+    fig.savefig(os.path.join(out, "base_pressure.png"), dpi=DPI)
+    plt.close(fig)
+    write_json(out, {"runs": per_run, "profile_bin_over_half_width": pressure_profile.profiles.BIN_U,
+                     "dip": d, "files": ["base_pressure.png"]})
+    print("wrote:\n  " + os.path.join(out, "base_pressure.png") + "\n  " + os.path.join(out, "figures.json"))
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(
         prog=PROG,
         description="Turn a heap run's output directory into PNG figures like figures 4-10 "
-                    "of the paper, plus figures.json with the numbers they show.",
+                    "of the paper, plus figures.json with the numbers they show; given several "
+                    "runs (seeds), their ensemble's base pressure.",
         epilog="Reads particles.csv, outlines.csv (if there are polygons), contacts.csv, "
                "base_pressure.csv, stress.csv and summary.json (optional, titles only). "
                "Exit status: 0 done (undrawable figures are skipped and listed), 1 a figure "
                "failed unexpectedly, 2 bad usage or a missing/unreadable input.")
-    parser.add_argument("run_dir", metavar="RUN_DIR", help="a run's output directory")
+    parser.add_argument("run_dir", metavar="RUN_DIR", nargs="+", help="a run's output directory, or several")
     parser.add_argument("--out", metavar="DIR",
-                        help="where to write the figures (default RUN_DIR/figures)")
+                        help="where to write the figures (default RUN_DIR/figures; needed for several runs)")
     args = parser.parse_args()
+    if len(args.run_dir) > 1:
+        if not args.out:
+            fail("several runs need --out DIR for their ensemble's figure")
+        return ensemble(args.run_dir, args.out)
 
-    run_dir = args.run_dir
-    if not os.path.isdir(run_dir):
-        fail(f"run directory {run_dir} does not exist or is not a directory")
-    path = {n: os.path.join(run_dir, n + ".csv")
-            for n in ("particles", "outlines", "contacts", "base_pressure", "stress")}
+    run_dir = args.run_dir[0]
+    path = run_paths(run_dir)
     missing = [p for n, p in path.items() if n != "outlines" and not os.path.isfile(p)]
     if missing:
         fail("missing input file(s): " + ", ".join(missing))
-
-    # Only the columns the figures use are required; the others are checked if present.
-    P = read_csv(path["particles"], ["id", "x", "y", "area", "radius", "corners", "pour_time"])
-    keep = P["id"] >= 0  # fixed bodies (negative ids) are not grains
-    if not keep.all():
-        warn(f"particles.csv: {np.sum(~keep)} rows with negative ids (fixed bodies) ignored")
-    P = {k: (v[keep] if isinstance(v, np.ndarray) else v) for k, v in P.items()}
-    P["pid"], P["n"] = ids(P["id"]), int(keep.sum())
+    P = read_particles(path["particles"])
     outlines = None
     if (P["corners"] > 0).any():
         if not os.path.isfile(path["outlines"]):
             fail(f"missing input file: {path['outlines']} (particles.csv has polygons)")
         outlines = read_csv(path["outlines"], ["id", "k", "x", "y"])
-    C = read_csv(path["contacts"], ["i", "j", "x", "y", "nx", "ny", "fn"], ["ft", "fx", "fy"])
+    C = read_contacts(path["contacts"])
     B = read_csv(path["base_pressure"], ["x", "p", "contacts"])
     S = read_csv(path["stress"], ["x", "y", "sxx", "sxy", "syy", "s1", "s2", "angle",
                                   "particles"])
@@ -594,15 +509,11 @@ def main():
     yc, iy = grid_index(S["y"])
 
     out = args.out or os.path.join(run_dir, "figures")
-    try:
-        os.makedirs(out, exist_ok=True)
-    except OSError as e:
-        fail(f"cannot create the output directory {out}: {e.strerror}")
-
-    x0 = float(np.mean(P["x"])) if P["n"] else None  # heap centre: mean x of the particles
+    make_out(out)
+    study, reason = pressure_profile.measure(P, C) if P["n"] else (None, "no particles")
     ctx = dict(P=P, C=C, B=B, S=S, full=full, xc=xc, ix=ix, yc=yc, iy=iy, out=out,
                shapes=particle_shapes(P, outlines) if P["n"] else [],
-               heap_centre_x=x0, ratio=pressure_ratio(B, x0), label=run_label(summary, run_dir))
+               study=study, study_reason=reason, label=run_label(summary, run_dir))
     written, failed = [], []
     for figure in FIGURES:
         try:
@@ -615,15 +526,10 @@ def main():
             traceback.print_exc()
             plt.close("all")
 
-    result = {"particles": P["n"], "contacts": int(C["_rows"]),
-              "centre_over_max_pressure": ctx["ratio"], "heap_centre_x": ctx["heap_centre_x"],
-              "files": written, "skipped": SKIPPED}
-    json_path = os.path.join(out, "figures.json")
-    with open(json_path + ".tmp", "w", encoding="utf-8") as f:  # never half-written
-        json.dump(result, f, indent=2)
-        f.write("\n")
-    os.replace(json_path + ".tmp", json_path)
-
+    numbers = {k: study[k] for k in ("load_centre_x", "half_width", "height", "dip_D", "strays")} if study else {}
+    write_json(out, {"particles": P["n"], "contacts": int(C["_rows"]), **numbers,
+                     "profile_bin_over_half_width": pressure_profile.profiles.BIN_U,
+                     "files": written, "skipped": SKIPPED})
     print("wrote:")
     for name in written + ["figures.json"]:
         print("  " + os.path.join(out, name))

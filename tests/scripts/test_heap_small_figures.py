@@ -55,10 +55,20 @@ def main():
         size = os.path.getsize(path) if os.path.exists(path) else 0
         check(size > 20000, "%s written, %d bytes" % (name, size))
     check(not report.get("skipped"), "no figure skipped %s" % report.get("skipped"))
-    ratio = report.get("centre_over_max_pressure")
-    check(ratio is not None and 0 < ratio <= 1, "centre over max pressure %s" % ratio)
-    print("heap_small: %d particles, settled at t = %s s, %.1f s wall, centre/max pressure %.3f, output in %s"
-          % (summary["particles"], summary.get("settled_time"), summary["wall_seconds"], ratio or -1, out))
+    dip = report.get("dip_D")
+    check(dip is not None and 0 <= dip < 1 and report.get("half_width", 0) > 0,
+          "the study's dip D %s and half-width %s" % (dip, report.get("half_width")))
+    # Given several runs, the ensemble's figure: the same run twice has the run's own D.
+    ensemble_out = os.path.join(out, "figures_ensemble")
+    figures = subprocess.run([os.path.join(source, "scripts", "paper_figures.py"), out, out, "--out", ensemble_out],
+                             capture_output=True, text=True)
+    check(figures.returncode == 0, "paper_figures.py with two runs (exit %d) %s" % (figures.returncode, figures.stderr[-2000:]))
+    both = json.load(open(os.path.join(ensemble_out, "figures.json")))
+    check(abs(both["dip"]["D"] - (dip or -1)) < 1e-12 and len(both["runs"]) == 2,
+          "the ensemble of one run twice has its D (%s)" % both["dip"]["D"])
+    check(os.path.getsize(os.path.join(ensemble_out, "base_pressure.png")) > 20000, "the ensemble's base_pressure.png")
+    print("heap_small: %d particles, settled at t = %s s, %.1f s wall, dip D %.3f, output in %s"
+          % (summary["particles"], summary.get("settled_time"), summary["wall_seconds"], dip or -1, out))
     print("%d passed, %d failed" % (0 if failures else 1, 1 if failures else 0))
     return 1 if failures else 0
 

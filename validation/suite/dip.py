@@ -170,7 +170,10 @@ def run(directory, codes, processes, jobs, seeds, particles, sources=("point", "
             continue
         runs.append({"case": case, "code": "polydem", "wall": o["wall"], "skipped": o["skipped"],
                      "threads": o["threads"], "state_hash": o["state_hash"]})
-        measured[source].append({"seed": seed, **o})
+        # Binned again from the record's floor contacts, so that a change of the bins applies to
+        # every record, old or new.
+        profile = profiles.folded_profile(o["floor"], o["load_centre"], o["half_width"]).tolist()
+        measured[source].append({"seed": seed, **o, "profile": profile})
     stats = {}
     for source, ms in measured.items():
         if not ms:

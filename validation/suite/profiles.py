@@ -51,19 +51,24 @@ def load_centre(floor):
     return sum(x * f for x, f in floor) / total
 
 
-def folded_profile(floor, centre, half_width):
-    """p(|u|) of one run, normalised so that the unfolded profile integrates to 1 (see above)."""
-    centres = folded_bins()
+def unfolded_profile(floor, centre, half_width):
+    """Bin centres u = -U_MAX..U_MAX (one on 0) and p(u) of one run, normalised so that
+    sum p BIN_U = 1 over the whole floor (the load beyond U_MAX counts in the total)."""
+    k_max = len(folded_bins()) - 1
     total = sum(f for _, f in floor)
-    load = np.zeros(2 * len(centres) - 1)  # unfolded bins k = -K..K
-    k_max = len(centres) - 1
+    load = np.zeros(2 * k_max + 1)
     for x, f in floor:
         k = math.floor((x - centre) / half_width / BIN_U + 0.5)
         if -k_max <= k <= k_max:
             load[k + k_max] += f
-    p = load / (total * BIN_U)
-    folded = 0.5 * (p[k_max:] + p[k_max::-1])
-    return folded
+    return np.arange(-k_max, k_max + 1) * BIN_U, load / (total * BIN_U)
+
+
+def folded_profile(floor, centre, half_width):
+    """p(|u|) of one run: the mean of the unfolded profile at u and -u."""
+    _, p = unfolded_profile(floor, centre, half_width)
+    k_max = len(folded_bins()) - 1
+    return 0.5 * (p[k_max:] + p[k_max::-1])
 
 
 def ensemble(profiles):
