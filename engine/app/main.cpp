@@ -1,6 +1,7 @@
 // polydem: the command-line program. `polydem --help` says what it does.
 #include <boost/thread/thread.hpp>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iomanip>
@@ -220,6 +221,7 @@ int run_command(int argc, char** argv) {
   watch_stop_signals();
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
+  std::string error;
   try {
     if (o.resume) resume_from_checkpoint(sim, script, resume_from, &progress);
     else sim.execute(script, &progress);
@@ -229,22 +231,32 @@ int run_command(int argc, char** argv) {
     progress.end();
     std::cerr << "polydem: cannot resume: " << e.what() << "\n";
     return 1;
+  } catch (const CaseError& e) {  // a command that failed as it ran: it names its line itself
+    progress.end();
+    error = e.what();
+    std::cerr << error << "\n";
+    status = 1;
   } catch (const std::exception& e) {
     progress.end();
-    std::cerr << "polydem: error: " << e.what() << "\n";
+    error = e.what();
+    std::cerr << "polydem: error: " << error << "\n";
     status = 1;
   }
   progress.end();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
-    write_final_csv(o.out_dir + "/final.csv", sim.world().bodies);
+    // A failed run's particles are evidence, not a result: they go under a name that says so.
+    const std::string state = error.empty() ? "/final.csv" : "/failed_state.csv";
+    const std::string other = error.empty() ? "/failed_state.csv" : "/final.csv";
+    write_final_csv(o.out_dir + state, sim.world().bodies);
+    std::remove((o.out_dir + other).c_str());  // an earlier run's, which would contradict this one
     write_summary_json(o.out_dir + "/summary.json", sim, script,
-                       {o.case_path, o.threads, wall, o.resume ? resume_from.step : -1});
+                       {o.case_path, o.threads, wall, o.resume ? resume_from.step : -1, error});
   } catch (const std::exception& e) {
     std::cerr << "polydem: error: " << e.what() << "\n";
     return 1;
   }
-  if (!o.quiet) {
+  if (!o.quiet && sim.steps_run() > 0) {  // a run that never stepped has no stage times to show
     print_stage_table(std::cerr, sim.timers(), o.threads, wall);
     print_sharing(std::cerr, sim.sharing());
   }

@@ -70,6 +70,11 @@ void write_final_csv(const std::string& path, const ParticleStore& b) {
   });
 }
 
+const char* run_status(const Simulation& sim, const RunFacts& facts) {
+  if (!facts.error.empty()) return "failed";
+  return sim.interrupted() ? "stopped" : "finished";
+}
+
 void write_summary_json(const std::string& path, const Simulation& sim, const CaseScript& script,
                         const RunFacts& facts) {
   const World& w = sim.world();
@@ -80,6 +85,12 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
   const double rate = facts.wall_seconds > 0 ? static_cast<double>(particles) * steps / facts.wall_seconds : 0.0;
   write_file_atomically(path, [&](std::ostream& out) {
     out << "{\n";
+    out << "  \"status\": " << json_string(run_status(sim, facts)) << ",\n";
+    if (!facts.error.empty()) {
+      // The step the failure happened in: the clock has counted it, the run's tally not.
+      out << "  \"error\": " << json_string(facts.error) << ",\n";
+      out << "  \"failed_at_step\": " << w.step << ",\n";
+    }
     out << "  \"case\": " << json_string(facts.case_path) << ",\n";
     out << "  \"particles\": " << particles << ",\n";
     out << "  \"fixed_bodies\": " << w.bodies.size() - particles << ",\n";

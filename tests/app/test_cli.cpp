@@ -98,6 +98,53 @@ TEST(Cli, CaseErrorsNameFileLineAndWordAndExitOne) {
   EXPECT_NE(r.output.find("no such case file"), std::string::npos);
 }
 
+// A run that blows up must not look finished: summary.json says "failed", the error and the
+// step it failed in, and the blown-up particles are in failed_state.csv, not final.csv.
+TEST(Cli, AFailedRunSaysSoInItsOutputs) {
+  const std::string dir = test::temp_dir("cli-failed");
+  const std::string ok = write_case(dir, "timestep 1e-4\ngravity 0 -9.81\nsource particle x 0 y 1 radius 0.005\nrun 10\n");
+  ASSERT_EQ(polydem("run " + ok + " --out " + dir + "/out --quiet").status, 0);  // a finished run first
+  EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"finished\""), std::string::npos);
+  // kn = 1 cannot hold the disc: it sinks into the floor and the check at step 100 stops it.
+  const std::string bad = write_case(dir, R"(timestep 1e-4
+gravity 0 -9.81
+boundary box xlo -0.1 xhi 0.1 ylo 0 yhi 0.1 side_walls no
+source particle x 0 y 0.005 radius 0.005
+force hooke kn 1 damping 10
+run 2000
+)");
+  Result r = polydem("run " + bad + " --out " + dir + "/out");
+  EXPECT_EQ(r.status, 1);
+  const std::string summary = slurp(dir + "/out/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"error\": \"the run blew up: at step "), std::string::npos) << summary;
+  const std::size_t at = r.output.find("blew up: at step ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string step = r.output.substr(at + 17, r.output.find(' ', at + 17) - at - 17);
+  EXPECT_NE(summary.find("\"failed_at_step\": " + step + ","), std::string::npos) << "the message says step " << step;
+  EXPECT_TRUE(slurp(dir + "/out/final.csv").empty()) << "final.csv of the finished run must go";
+  EXPECT_NE(slurp(dir + "/out/failed_state.csv").find("id,x,y"), std::string::npos);
+  EXPECT_EQ(r.output.find("error: error"), std::string::npos) << r.output;
+}
+
+// A command that fails as it runs (a source that cannot place its particle) names its line
+// once, and a run that never stepped prints no stage table.
+TEST(Cli, ACommandFailingBeforeTheFirstStepPrintsNoStageTable) {
+  const std::string dir = test::temp_dir("cli-nostep");
+  const std::string c = write_case(dir, R"(timestep 1e-4
+boundary box xlo -1 xhi 1 ylo 0 yhi 1
+source particle x 0 y 0.001 radius 0.01
+run 10
+)");
+  Result r = polydem("run " + c + " --out " + dir + "/out");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(c + ":3:1: error: source 'particle'"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("polydem: error: " + c), std::string::npos) << "error: twice\n" << r.output;
+  EXPECT_EQ(r.output.find("Amdahl"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("stage        seconds"), std::string::npos) << r.output;
+  EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"failed\""), std::string::npos);
+}
+
 TEST(Cli, BadOptionsExitTwo) {
   EXPECT_EQ(polydem("run").status, 2);
   EXPECT_EQ(polydem("run a.case --threads zero").status, 2);

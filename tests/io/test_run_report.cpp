@@ -84,7 +84,7 @@ TEST(RunReport, StateHashSeesOneBitAndIgnoresStorageOrder) {
 TEST(RunReport, SummaryJsonHoldsTheContractKeys) {
   const std::string dir = test::temp_dir("summary");
   auto run = test::run_case("timestep 1e-4\nsource fill_region xlo 0 xhi 1 ylo 0 yhi 1 count 5\nrun 10\n");
-  write_summary_json(dir + "/summary.json", *run->sim, run->script, {"x.case", 3, 0.5});
+  write_summary_json(dir + "/summary.json", *run->sim, run->script, {"x.case", 3, 0.5, -1, ""});
   const std::string json = slurp(dir + "/summary.json");
   for (const char* key : {"\"particles\": 5", "\"steps\": 10", "\"threads\": 3", "\"wall_seconds\": 0.5",
                           "\"particle_steps_per_second\": 100", "\"stage_seconds\": {", "\"predict\":",

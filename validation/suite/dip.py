@@ -93,9 +93,9 @@ def run_one(source, variables, directory, record_path, threads):
         argv += ["-var", k, v]
     wall = run_logged(argv, directory, "run.log" if not resume else "resume.log")
     summary = json.loads((directory / "raw" / "summary.json").read_text())
-    if summary.get("interrupted") or not summary.get("settled", True):
-        raise RunFailed(f"{directory}: the run ended without settling (summary.json: interrupted "
-                        f"{summary.get('interrupted')}, settled {summary.get('settled')}, "
+    if summary.get("status", "finished") != "finished" or summary.get("interrupted") or not summary.get("settled", True):
+        raise RunFailed(f"{directory}: the run ended without settling (summary.json: status "
+                        f"{summary.get('status')}, settled {summary.get('settled')}, "
                         f"t = {summary.get('time')} s)")
     version = subprocess.run([str(polydem_binary()), "--version"], capture_output=True, text=True).stdout.strip()
     record = {**key, "polydem": version, "state_hash": summary["state_hash"], "steps": summary["steps"],

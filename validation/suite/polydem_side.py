@@ -30,6 +30,9 @@ def convert(directory):
     summary_steps = None
     import json
     summary = json.loads((raw / "summary.json").read_text())
+    if summary.get("status", "finished") != "finished":  # a failed or stopped run is not a result
+        from .common import RunFailed
+        raise RunFailed(f"{raw}: polydem's run is {summary['status']}: {summary.get('error', 'stopped by a signal')}")
     summary_steps = int(summary["steps"])
     final_rows = read_csv(raw / "particles.csv") if (raw / "particles.csv").exists() else []
     if not rows or rows[-1][0] != summary_steps:
