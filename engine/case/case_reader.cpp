@@ -275,6 +275,7 @@ class Reader {
       ParamSet params = ParamSet::parse(info->params, rest);
       c.stage = info->create(params);
       if (const auto* source = dynamic_cast<const Source*>(c.stage.get())) check_memory(*source, words);
+      if (const auto* observer = dynamic_cast<const Observer*>(c.stage.get())) check_files(*observer, words);
     } catch (const CaseError&) {
       throw;
     } catch (const ParamError& e) {
@@ -283,6 +284,28 @@ class Reader {
       fail(&words[1], std::string(describe(kind)) + " '" + info->name + "': " + e.what());
     }
     script_.commands.push_back(std::move(c));
+  }
+
+  // Refuses, at the observer's line, a file that would leave the output directory, or that
+  // another line (or the run itself) writes too: the second writer would clobber the first.
+  void check_files(const Observer& observer, const std::vector<Word>& words) {
+    const Word* at = &words[1];
+    for (std::size_t k = 2; k + 1 < words.size(); k += 2)
+      if (words[k].text == "file") at = &words[k + 1];
+    for (const std::string& name : observer.files()) {
+      if (name.empty() || name.front() == '/')
+        fail(at, "file '" + name + "': name a file inside the output directory (--out), not an absolute path");
+      std::istringstream parts(name);
+      for (std::string part; std::getline(parts, part, '/');)
+        if (part == "..") fail(at, "file '" + name + "': '..' would write outside the output directory (--out)");
+      static const char* const kRunFiles[] = {"summary.json", "final.csv", "failed_state.csv", "checkpoint"};
+      for (const char* own : kRunFiles)
+        if (name == own) fail(at, "file '" + name + "' is written by every run itself: choose another name");
+      const auto [it, fresh] = files_.emplace(name, line_no_);
+      if (!fresh)
+        fail(at, "file '" + name + "' is written by line " + std::to_string(it->second) +
+                     " too: give one of them another 'file'");
+    }
   }
 
   // Refuses, at the source's line, particle counts that cannot fit in this machine's memory.
@@ -303,6 +326,7 @@ class Reader {
 
   std::string name_;
   double expected_particles_ = 0;
+  std::map<std::string, int> files_;  // every observer's file -> the line that writes it
   const Variables& cli_;
   Registry& registry_;
   std::string base_dir_;

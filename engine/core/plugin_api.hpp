@@ -11,13 +11,14 @@
 namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 9;  // 2: Stage::save_state / load_state; 3: ranged stages;
+inline constexpr int kPluginAbiVersion = 10;  // 2: Stage::save_state / load_state; 3: ranged stages;
                                             // 4: Contact laid out for the per-body sum;
                                             // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap;
                                             // 6: TaskSystem::set_alone; 7: Contact::crossing,
                                             // Broadphase::current_pairs and boxes_posed,
                                             // ContactTable::key_version; 8: Observer::observes_at;
-                                            // 9: the force law writes ContactTable::loads, not the records
+                                            // 9: the force law writes ContactTable::loads, not the records;
+                                            // 10: Observer::files
 
 extern "C" {
 struct PluginLibrary {

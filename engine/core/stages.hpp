@@ -10,6 +10,7 @@
 // microseconds, as much as a whole step of a few thousand discs, so passes are what a step's
 // parallel speedup is made of (README.md, "Benchmarks").
 #include <string>
+#include <vector>
 
 #include "contact_table.hpp"
 #include "exported_system.hpp"
@@ -164,6 +165,9 @@ class Observer : public Stage {
   // steps says so, and saves the threads one wake-up a step between its frames.
   virtual bool observes_at(long long /*step*/) const { return true; }
   virtual void finish(const World& world) = 0;
+  // The files and directories it writes, relative to the output directory (numbered series by
+  // their first name), so that the case reader refuses two lines that would write one file.
+  virtual std::vector<std::string> files() const { return {}; }
 };
 
 // Measurements (pressures, stresses, energies) that accumulate over steps.

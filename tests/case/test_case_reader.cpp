@@ -92,6 +92,23 @@ TEST_F(CaseReader, BadParameterValuePointsAtTheValue) {
   expect_error("boundary box xhi 1 yhi 1 side_walls maybe", 1, 37, "maybe", {"'side_walls' expects yes or no"});
 }
 
+// Outputs may not clobber each other, the run's own files, or anything outside --out.
+TEST_F(CaseReader, TwoOutputsWritingOneFileAreRefusedNamingBothLines) {
+  expect_error("output thermo every 10 file x.csv\n# a comment\nprobe wall_force every 10 file x.csv\n", 3, 32, "x.csv",
+               {"file 'x.csv' is written by line 1 too"});
+  expect_error("output thermo\noutput thermo every 5\n", 2, 8, "thermo", {"file 'thermo.csv' is written by line 1 too"});
+  expect_error("output particles_csv\noutput particles_csv file more\n", 2, 27, "more",
+               {"file 'outlines.csv' is written by line 1 too"});
+  expect_error("output contacts_csv file summary.json\n", 1, 26, "summary.json", {"written by every run itself"});
+  read("output thermo\noutput thermo file thermo_b.csv\noutput vtk\noutput particles_csv\n");  // distinct: fine
+}
+
+TEST_F(CaseReader, OutputFilesMustStayInsideTheOutputDirectory) {
+  expect_error("output thermo file ../../x.csv\n", 1, 20, "../../x.csv", {"'..' would write outside"});
+  expect_error("probe base_pressure file /tmp/x.csv\n", 1, 26, "/tmp/x.csv", {"not an absolute path"});
+  read("output thermo file tables/thermo.csv\n");  // a subdirectory of --out is inside it
+}
+
 TEST_F(CaseReader, UnknownKeyPointsAtTheKey) {
   expect_error("force hooke kn 1e5 stiffness 5", 1, 20, "stiffness",
                {"unknown key 'stiffness'", "kn, kt, restitution, damping, tangential_damping, friction"});

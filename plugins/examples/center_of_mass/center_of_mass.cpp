@@ -37,6 +37,7 @@ class CenterOfMass final : public Output {
   }
   void finish(const World&) override {}
   // The series is the plugin's only state: how far its file got, for resumed runs.
+  std::vector<std::string> files() const override { return {csv_.file_name()}; }
   void save_state(StateWriter& out) const override { csv_.save_state(out); }
   void load_state(StateReader& in, const World& w) override { csv_.load_state(in, w.output_dir); }
 

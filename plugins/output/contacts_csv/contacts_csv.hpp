@@ -15,6 +15,7 @@ class ContactsCsv final : public Output {
   void observe(const World&) override {}
   bool observes_at(long long) const override { return false; }  // writes at the end only
   void finish(const World& world) override;
+  std::vector<std::string> files() const override { return {file_}; }
 
  private:
   std::string file_;

@@ -15,6 +15,7 @@ class ParticlesCsv final : public Output {
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return every_ > 0 && step % every_ == 0; }
   void finish(const World& world) override;
+  std::vector<std::string> files() const override { return {prefix_ + ".csv", "outlines.csv"}; }
 
  private:
   void write(const World& world, const std::string& suffix) const;

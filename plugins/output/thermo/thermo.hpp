@@ -22,6 +22,7 @@ class ThermoOutput final : public Output {
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return step % every_ == 0; }
   void finish(const World&) override {}
+  std::vector<std::string> files() const override { return {csv_.file_name()}; }
   void save_state(StateWriter& out) const override { csv_.save_state(out); }
   void load_state(StateReader& in, const World& world) override;
 

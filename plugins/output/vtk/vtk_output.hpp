@@ -21,6 +21,7 @@ class VtkOutput final : public Output {
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return step % every_ == 0; }
   void finish(const World& world) override;
+  std::vector<std::string> files() const override { return {"particles.pvd", "contacts.pvd", "vtk"}; }
   // The frames listed so far; a resumed run rewrites the .pvd files to list just those.
   void save_state(StateWriter& out) const override;
   void load_state(StateReader& in, const World& world) override;

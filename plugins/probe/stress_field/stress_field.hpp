@@ -36,6 +36,7 @@ class StressField final : public Probe {
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;
+  std::vector<std::string> files() const override { return {p_.file}; }
   // The grid over the last sample's particles, averaged over the window.
   std::vector<StressCell> cells(std::size_t& columns) const;
   // The sample window.

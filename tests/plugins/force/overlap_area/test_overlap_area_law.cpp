@@ -130,7 +130,7 @@ TEST(OverlapAreaLaw, AnyFixedPolygonIsAWall) {
     auto run = setup("overlap_area modulus 1e7 damping 0 friction 0.5", 1e-6);
     World& w = run->world();
     add_polygon(w, square(Vec2(-0.01, -0.02), 0.02), true);
-    const std::size_t p = add_polygon(w, square(Vec2(x - kSide / 2, -depth), kSide));
+    add_polygon(w, square(Vec2(x - kSide / 2, -depth), kSide));
     const std::size_t k = only_contact(*run);
     ASSERT_LT(k, w.contacts.size());
     // Only the part of the square over the fixed one overlaps: width s - |x|. The chord from
