@@ -32,6 +32,7 @@ add_library(polydem_engine SHARED
   io/json_text.cpp
   io/checkpoint_format.cpp
   io/checkpoint_directory.cpp
+  io/output_lock.cpp
   export/model_export.cpp
   core/simd_check.cpp
 )

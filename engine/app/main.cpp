@@ -6,6 +6,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "bench.hpp"
@@ -15,6 +16,7 @@
 #include "core/state_stream.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_directory.hpp"
+#include "io/output_lock.hpp"
 #include "io/run_report.hpp"
 #include "plugin_listing.hpp"
 #include "progress.hpp"
@@ -183,8 +185,10 @@ int run_command(int argc, char** argv) {
               << " steps\n";
     return 0;
   }
+  std::unique_ptr<OutputLock> lock;  // held until the run's last file is written
   try {
     make_directories(o.out_dir);
+    lock = std::make_unique<OutputLock>(o.out_dir);
   } catch (const std::exception& e) {
     std::cerr << "polydem: " << e.what() << "\n";
     return 1;

@@ -145,6 +145,41 @@ run 10
   EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"failed\""), std::string::npos);
 }
 
+// One run at a time in an --out: a second is refused naming the first's pid and touches none of
+// its files; a lock left by a killed run is no lock; an unwritable --out fails before a step.
+TEST(Cli, ASecondRunOnTheSameOutIsRefusedWithTheFirstsPid) {
+  const std::string dir = test::temp_dir("cli-lock");
+  const std::string c = write_case(dir, "timestep 1e-4\ngravity 0 -9.81\nsource particle x 0 y 1 radius 0.005\n"
+                                        "checkpoint every 1000\nrun 100000000\n");
+  // The first runs in the background until the lock file holds its pid, then the second tries.
+  const std::string script = std::string(POLYDEM_BINARY) + " run " + c + " --out " + dir + "/out --quiet & pid=$!; " +
+                             "for k in $(seq 100); do [ -s " + dir + "/out/.polydem.lock ] && break; sleep 0.05; done; " +
+                             "sleep 0.3; timeout 20 " + POLYDEM_BINARY + " run " + c + " --out " + dir + "/out --quiet; echo second=$?; " +
+                             "echo first=$pid; kill -TERM $pid; wait $pid";
+  Result r = shell(script);
+  EXPECT_NE(r.output.find("second=1"), std::string::npos) << r.output;
+  const std::size_t at = r.output.find("first=");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string pid = r.output.substr(at + 6, r.output.find('\n', at) - at - 6);
+  EXPECT_NE(r.output.find("another polydem run (pid " + pid + ") is writing in " + dir + "/out/"), std::string::npos)
+      << r.output;
+  // The first was stopped by SIGTERM and wrote its checkpoint: the second deleted none of them.
+  EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"stopped\""), std::string::npos);
+  // Its lock is gone with it (the file stays): a new run takes the directory.
+  const std::string quick = write_case(dir, "timestep 1e-4\nsource particle x 0 y 1 radius 0.005\nrun 10\n");
+  EXPECT_EQ(polydem("run " + quick + " --out " + dir + "/out --quiet").status, 0);
+}
+
+TEST(Cli, AnUnwritableOutFailsBeforeTheFirstStep) {
+  // /proc/self is a directory no one can create files in, root included (chmod would not stop root).
+  const std::string dir = test::temp_dir("cli-unwritable");
+  const std::string c = write_case(dir, "timestep 1e-4\nsource particle x 0 y 1 radius 0.005\nrun 1000000\n");
+  Result r = polydem("run " + c + " --out /proc/self");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("cannot write in the output directory /proc/self/"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("final.csv"), std::string::npos) << "it ran to the end before failing:\n" << r.output;
+}
+
 TEST(Cli, BadOptionsExitTwo) {
   EXPECT_EQ(polydem("run").status, 2);
   EXPECT_EQ(polydem("run a.case --threads zero").status, 2);
