@@ -26,6 +26,7 @@ add_executable(polydem_tests
   io/test_run_report.cpp
   io/test_checkpoint_format.cpp
   io/test_csv_series.cpp
+  io/test_json_text.cpp
   geom/test_polygon_distance.cpp
   geom/test_crossing_overlap.cpp
   geom/test_sin_cos.cpp

@@ -1,5 +1,6 @@
 #pragma once
 // The two pieces of JSON the engine writes by hand (summary.json, model.json): a quoted string
+// (JSON is UTF-8: a byte that is not part of a well-formed UTF-8 sequence is written as U+FFFD)
 // and a number that reads back exactly.
 #include <string>
 
