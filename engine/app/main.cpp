@@ -41,17 +41,20 @@ usage:
 
 run        executes the case file CASE (LAMMPS style: one command per line, '#' comments,
            ${name} variables, 'run N' advances N steps)
-  --threads N     worker threads (default: all cores); results are bit-identical for any N
+  --threads N, -t N
+                  worker threads (default: all cores); results are bit-identical for any N
   --share-passes auto|always
                   auto (default): steps run on one thread while that has been faster than
                   sharing them (small systems, where waking a thread costs more than it
                   saves; both ways are timed again 256 and 512 steps after a choice
                   is made or changed, then every 4096 steps); always: every step is
                   shared. Results are the same either way
-  --out DIR       output directory (default: out/<case name>); created if missing
+  --out DIR, -o DIR
+                  output directory (default: out/<case name>); created if missing; one run
+                  at a time may write in it (DIR/.polydem.lock)
   -var NAME VALUE sets ${NAME}; wins over the case file's 'variable' lines (repeatable)
   --check         reads and checks the whole case, runs nothing
-  --quiet         no progress bar or log lines
+  --quiet, -q     no progress bar or log lines
   --checkpoint-every N
                   writes the complete state to DIR/checkpoint/ every N steps (the newest two
                   are kept); wins over the case's 'checkpoint every N'; 0: never
