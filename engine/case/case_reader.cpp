@@ -222,7 +222,9 @@ class Reader {
       if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path))
         path = base_dir_ + "/" + path;
       try {
-        registry_.load_library(path);
+        if (!registry_.load_library(path))
+          registry_.note(name_ + ":" + std::to_string(line_no_) + ": plugin library '" + words[2].text +
+                         "' is loaded already; this line does nothing");
       } catch (const RegistryError& e) {
         fail(&words[2], e.what());
       }

@@ -1,8 +1,10 @@
 #include "registry.hpp"
 
 #include <dlfcn.h>
-
+#include <stdlib.h>
 #include <sys/stat.h>
+
+#include <algorithm>
 
 #include "plugin_api.hpp"
 
@@ -79,10 +81,14 @@ std::vector<const PluginInfo*> Registry::of_kind(StageKind kind) const {
   return out;
 }
 
-void Registry::load_library(const std::string& path) {
+bool Registry::load_library(const std::string& path) {
   if (!refuse_loading_.empty()) throw RegistryError(refuse_loading_);
   struct stat st;
   if (stat(path.c_str(), &st) != 0) throw RegistryError("plugin library '" + path + "' does not exist");
+  char* resolved = realpath(path.c_str(), nullptr);
+  const std::string canonical = resolved ? resolved : path;
+  std::free(resolved);
+  if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end()) return false;
   // Libraries stay loaded for the life of the process: their factories and vtables are used
   // until exit.
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -105,6 +111,8 @@ void Registry::load_library(const std::string& path) {
     throw;
   }
   loading_.clear();
+  loaded_.push_back(canonical);
+  return true;
 }
 
 }  // namespace polydem

@@ -39,15 +39,18 @@ class Registry {
   std::string names_of_kind(StageKind kind) const;  // "a, b, c"
 
   // dlopens a plugin library and registers its plugins. Throws RegistryError when the file is
-  // missing, lacks the entry point or was built for another ABI version.
-  void load_library(const std::string& path);
+  // missing, lacks the entry point or was built for another ABI version. Returns false, and
+  // does nothing, for a library already loaded (the same file, by whatever path).
+  bool load_library(const std::string& path);
 
   // Makes every later load_library throw RegistryError(reason) without touching the file. For
   // readers of untrusted case text (the fuzzer): `plugin load PATH` would otherwise dlopen, and
   // so run the constructors of, any shared library the text happens to name.
   void refuse_loading(std::string reason) { refuse_loading_ = std::move(reason); }
 
-  // Warnings raised so far (overridden built-ins); the caller prints them.
+  // Adds a warning for the caller to print (the case reader's notes about plugins).
+  void note(std::string warning) { warnings_.push_back(std::move(warning)); }
+  // Warnings raised so far (overridden built-ins, notes); the caller prints them.
   std::vector<std::string> take_warnings() { return std::move(warnings_); }
 
  private:
@@ -55,6 +58,7 @@ class Registry {
   std::vector<std::string> warnings_;
   std::string loading_;  // the library being loaded, "" for built-ins
   std::string refuse_loading_;  // "" while loading is allowed
+  std::vector<std::string> loaded_;  // canonical paths of the libraries loaded
 };
 
 // Hands a built stage over as the kind its registration claims, or says which plugin lied.

@@ -338,6 +338,17 @@ TEST_F(CaseReader, ReadCaseFileOfADirectory) {
   }
 }
 
+TEST_F(CaseReader, LoadingAPluginLibraryTwiceIsANoOpWithANote) {
+  // Once by its path and once through a symlink: the same file, so the second line does nothing.
+  const std::string dir = test::temp_dir("case-plugin-twice");
+  ASSERT_EQ(symlink(POLYDEM_EXAMPLE_PLUGIN, (dir + "/again.so").c_str()), 0);
+  read("plugin load " + std::string(POLYDEM_EXAMPLE_PLUGIN) + "\nplugin load " + dir +
+       "/again.so\noutput center_of_mass every 5\n");
+  const std::vector<std::string> notes = registry.take_warnings();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_TRUE(contains(notes[0], "test.case:2: plugin library '" + dir + "/again.so' is loaded already")) << notes[0];
+}
+
 TEST_F(CaseReader, ReadCaseFileNamesTheFileAndResolvesPluginsBesideIt) {
   // A relative `plugin load` path that does not exist from the current directory is looked up
   // next to the case file.

@@ -161,11 +161,14 @@ TEST(Registry, LoadsTheExamplePlugin) {
   EXPECT_EQ(r.get(StageKind::Probe, "later").origin, "built-in");
 }
 
-TEST(Registry, LoadingTheSameLibraryTwiceClashes) {
+// The same file twice (a case that loads it in two places) registers its plugins once; the
+// second load does nothing and says so (its caller turns that into a note).
+TEST(Registry, LoadingTheSameLibraryTwiceIsANoOp) {
   Registry r;
-  r.load_library(POLYDEM_EXAMPLE_PLUGIN);
-  const std::string what = registry_error([&] { r.load_library(POLYDEM_EXAMPLE_PLUGIN); });
-  EXPECT_TRUE(contains(what, "center_of_mass")) << what;
+  EXPECT_TRUE(r.load_library(POLYDEM_EXAMPLE_PLUGIN));
+  EXPECT_FALSE(r.load_library(POLYDEM_EXAMPLE_PLUGIN));
+  EXPECT_EQ(r.of_kind(StageKind::Output).size(), 1u);
+  EXPECT_EQ(r.get(StageKind::Output, "center_of_mass").origin, POLYDEM_EXAMPLE_PLUGIN);
 }
 
 TEST(Registry, RefusesWrongAbi) {
