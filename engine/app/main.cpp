@@ -183,6 +183,10 @@ int run_command(int argc, char** argv) {
     return 1;
   }
   for (const auto& w : registry.take_warnings()) std::cerr << "polydem: warning: " << w << "\n";
+  if (script.not_runnable) {
+    std::cerr << script.not_runnable->what() << "\n";
+    return 1;
+  }
   if (o.check) {
     std::cout << o.case_path << ": ok, " << script.commands.size() << " commands, " << script.total_steps()
               << " steps\n";

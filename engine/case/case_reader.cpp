@@ -1,9 +1,11 @@
 #include "case_reader.hpp"
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <sys/stat.h>
 
+#include "../core/default_stages.hpp"
 #include "../core/memory_estimate.hpp"
 #include "../core/stages.hpp"
 
@@ -52,6 +54,7 @@ class Reader {
     }
     for (const auto& [k, v] : cli_)
       if (!script_.variables.count(k)) script_.variables[k] = v;
+    script_.not_runnable = polygons_without_a_polygon_law();
     return std::move(script_);
   }
 
@@ -278,6 +281,14 @@ class Reader {
       c.stage = info->create(params);
       if (const auto* source = dynamic_cast<const Source*>(c.stage.get())) check_memory(*source, words);
       if (const auto* observer = dynamic_cast<const Observer*>(c.stage.get())) check_files(*observer, words);
+      if (const auto* source = dynamic_cast<const Source*>(c.stage.get()); source && source->makes_polygons() &&
+                                                                           !polygon_source_)
+        polygon_source_ = at(&words[1]);
+      if (const auto* law = dynamic_cast<const ForceLaw*>(c.stage.get())) {
+        force_handles_polygons_ = law->handles(ShapeKind::Polygon, ShapeKind::Polygon);
+        force_name_ = info->name;
+        force_line_ = line_no_;
+      }
     } catch (const CaseError&) {
       throw;
     } catch (const ParamError& e) {
@@ -286,6 +297,24 @@ class Reader {
       fail(&words[1], std::string(describe(kind)) + " '" + info->name + "': " + e.what());
     }
     script_.commands.push_back(std::move(c));
+  }
+
+  // At the first source that makes polygons, the refusal of a case whose force law (its last
+  // `force` line, or the default) models disc contacts only: it would fail at the first pair.
+  std::optional<CaseError> polygons_without_a_polygon_law() const {
+    if (!polygon_source_) return std::nullopt;
+    std::string law = force_name_, where = "line " + std::to_string(force_line_);
+    bool handles = force_handles_polygons_;
+    if (force_line_ == 0) {
+      law = default_stage(StageKind::Force);
+      where = "the default: the case has no 'force' line";
+      const PluginInfo& info = registry_.get(StageKind::Force, law);
+      const auto stage = info.create(ParamSet::parse(info.params, {}));
+      handles = static_cast<const ForceLaw&>(*stage).handles(ShapeKind::Polygon, ShapeKind::Polygon);
+    }
+    if (handles) return std::nullopt;
+    return CaseError(*polygon_source_, "this source makes polygons, and force '" + law + "' (" + where +
+                                           ") handles only disc contacts: add 'force overlap_area'");
   }
 
   // Refuses, at the observer's line, a file that would leave the output directory, or that
@@ -329,6 +358,10 @@ class Reader {
   std::string name_;
   double expected_particles_ = 0;
   std::map<std::string, int> files_;  // every observer's file -> the line that writes it
+  std::optional<CaseLocation> polygon_source_;  // the first source that makes polygons
+  std::string force_name_;  // the last force line's law, and its line (0: none, the default)
+  int force_line_ = 0;
+  bool force_handles_polygons_ = false;
   const Variables& cli_;
   Registry& registry_;
   std::string base_dir_;

@@ -4,6 +4,7 @@
 // substitutes variables; executing the commands in order is the Simulation's job.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct CaseScript {
   // `checkpoint every N` (the last such line; 0: none). A setting of the whole run, not a
   // command in the sequence: it changes no physics, so a checkpoint's case check ignores it.
   long long checkpoint_every = 0;
+  // Set when the case reads but cannot run: polygons with a force law for discs only. `polydem
+  // run` (and --check) refuses it; `polydem export` may still write it for the peers, whose
+  // discs stand in for the polygons.
+  std::optional<CaseError> not_runnable;
   long long total_steps() const {
     long long n = 0;
     for (const auto& c : commands)

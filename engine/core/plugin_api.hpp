@@ -18,7 +18,7 @@ inline constexpr int kPluginAbiVersion = 10;  // 2: Stage::save_state / load_sta
                                             // Broadphase::current_pairs and boxes_posed,
                                             // ContactTable::key_version; 8: Observer::observes_at;
                                             // 9: the force law writes ContactTable::loads, not the records;
-                                            // 10: Observer::files
+                                            // 10: Observer::files, Source::makes_polygons
 
 extern "C" {
 struct PluginLibrary {

@@ -136,6 +136,9 @@ class Source : public Stage {
   // How many particles it will insert in all (0 if it cannot say), for the memory check
   // made when the case is read.
   virtual long long expected_particles() const { return 0; }
+  // Whether it may make polygons, so that the case reader can refuse a force law that handles
+  // only discs before the run, not at the first polygon pair.
+  virtual bool makes_polygons() const { return false; }
   // For `polydem export`: appends what insert() would add in the steps from world.step up to
   // `last_step` (exclusive) if no spot were ever busy, without changing the source. Returns
   // false if the source cannot say in advance; a source that is done() has nothing to plan.

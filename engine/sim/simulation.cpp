@@ -1,5 +1,6 @@
 #include "simulation.hpp"
 
+#include "../core/default_stages.hpp"
 #include "../core/spatial_order.hpp"
 #include "fused_pass.hpp"
 
@@ -14,14 +15,6 @@
 
 namespace polydem {
 namespace {
-
-// The engine's defaults: the simple, obviously correct set.
-constexpr std::pair<StageKind, const char*> kDefaultStages[] = {
-    {StageKind::Broadphase, "brute_force"},
-    {StageKind::Narrowphase, "exhaustive"},
-    {StageKind::Force, "hooke"},
-    {StageKind::Integrator, "velocity_verlet"},
-};
 
 std::string fmt(double v) {
   std::ostringstream out;

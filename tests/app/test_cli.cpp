@@ -180,6 +180,25 @@ TEST(Cli, AnUnwritableOutFailsBeforeTheFirstStep) {
   EXPECT_EQ(r.output.find("final.csv"), std::string::npos) << "it ran to the end before failing:\n" << r.output;
 }
 
+// Polygons with a force law for discs only are refused by --check, at the source, naming the
+// law and its line (before, --check said ok and the run failed at its first polygon pair).
+TEST(Cli, CheckRefusesPolygonsWithADiscOnlyForceLaw) {
+  const std::string dir = test::temp_dir("cli-polylaw");
+  const std::string base = "timestep 1e-5\nboundary box xlo -1 xhi 1 ylo 0 yhi 1\n"
+                           "source fill_region xlo 0 xhi 0.5 ylo 0 yhi 0.5 count 10 shape roundish radii 0.01\n";
+  Result r = polydem("run " + write_case(dir, base + "run 100\n") + " --check");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(":3:8: error: this source makes polygons, and force 'hooke' (the default"), std::string::npos)
+      << r.output;
+  r = polydem("run " + write_case(dir, base + "force hooke kn 1e6\nrun 100\n") + " --check");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("force 'hooke' (line 4)"), std::string::npos) << r.output;
+  EXPECT_EQ(polydem("run " + write_case(dir, base + "force overlap_area\nrun 100\n") + " --check").status, 0);
+  // The export of such a case stays possible: the peers run the polygons as discs.
+  EXPECT_EQ(polydem("export --to json " + write_case(dir, base + "force hooke kn 1e6 damping 10\nrun 100\n") + " " +
+                    dir + "/model").status, 0);
+}
+
 TEST(Cli, BadOptionsExitTwo) {
   EXPECT_EQ(polydem("run").status, 2);
   EXPECT_EQ(polydem("run a.case --threads zero").status, 2);

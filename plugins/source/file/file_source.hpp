@@ -23,6 +23,7 @@ class FileSource final : public Source {
  public:
   explicit FileSource(const FileSourceParameters& p) : p_(p) {}
   void insert(World& world) override;
+  bool makes_polygons() const override { return !p_.outlines.empty(); }
   // Whether it has placed its particles: a resumed run must not place them again.
   void save_state(StateWriter& out) const override { out.put(done_); }
   void load_state(StateReader& in, const World&) override { in.get(done_); }

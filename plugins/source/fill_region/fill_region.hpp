@@ -25,6 +25,7 @@ class FillRegion final : public Source {
   explicit FillRegion(const FillRegionParameters& p) : p_(p) {}
   void insert(World& world) override;
   long long expected_particles() const override { return p_.count; }
+  bool makes_polygons() const override { return p_.mix.shape.kind != ShapeRecipe::Disc; }
   // Whether it has placed its particles: a resumed run must not place them again.
   void save_state(StateWriter& out) const override;
   void load_state(StateReader& in, const World& world) override;

@@ -24,6 +24,7 @@ class SingleParticle final : public Source {
   explicit SingleParticle(const ParticleParameters& p) : p_(p) {}
   void insert(World& world) override;
   long long expected_particles() const override { return 1; }
+  bool makes_polygons() const override { return p_.shape.kind != ShapeRecipe::Disc; }
   // Whether it has placed its particles: a resumed run must not place them again.
   void save_state(StateWriter& out) const override;
   void load_state(StateReader& in, const World& world) override;

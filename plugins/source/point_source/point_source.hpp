@@ -26,6 +26,7 @@ class PointSource final : public Source {
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
   long long expected_particles() const override { return p_.count; }
+  bool makes_polygons() const override { return p_.mix.shape.kind != ShapeRecipe::Disc; }
   bool plan(const World& world, long long last_step, std::vector<PlannedInsertion>& out) const override;
   double worst_delay() const { return worst_delay_; }
   void save_state(StateWriter& out) const override;

@@ -30,6 +30,7 @@ class Rain final : public Source {
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
   long long expected_particles() const override { return p_.count; }
+  bool makes_polygons() const override { return p_.mix.shape.kind != ShapeRecipe::Disc; }
   void save_state(StateWriter& out) const override;
   void load_state(StateReader& in, const World& world) override;
 
