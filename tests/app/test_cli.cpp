@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/case_run.hpp"
+#include "support/sample_cases.hpp"
 #include "support/shell.hpp"
 
 namespace polydem {
@@ -105,14 +106,7 @@ TEST(Cli, AFailedRunSaysSoInItsOutputs) {
   const std::string ok = write_case(dir, "timestep 1e-4\ngravity 0 -9.81\nsource particle x 0 y 1 radius 0.005\nrun 10\n");
   ASSERT_EQ(polydem("run " + ok + " --out " + dir + "/out --quiet").status, 0);  // a finished run first
   EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"finished\""), std::string::npos);
-  // kn = 1 cannot hold the disc: it sinks into the floor and the check at step 100 stops it.
-  const std::string bad = write_case(dir, R"(timestep 1e-4
-gravity 0 -9.81
-boundary box xlo -0.1 xhi 0.1 ylo 0 yhi 0.1 side_walls no
-source particle x 0 y 0.005 radius 0.005
-force hooke kn 1 damping 10
-run 2000
-)");
+  const std::string bad = write_case(dir, test::kSinkingDisc + "run 2000\n");
   Result r = polydem("run " + bad + " --out " + dir + "/out");
   EXPECT_EQ(r.status, 1);
   const std::string summary = slurp(dir + "/out/summary.json");

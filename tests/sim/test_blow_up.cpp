@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "support/case_run.hpp"
+#include "support/sample_cases.hpp"
 
 namespace polydem {
 namespace {
@@ -16,14 +17,7 @@ std::string failure_of(const std::string& text) {
 }
 
 TEST(BlowUp, ADiscSinkingIntoTheFloorStopsTheRunNamingBoth) {
-  // kn = 1 N/m per metre cannot hold a 0.2 kg disc: it sinks into the floor.
-  const std::string message = failure_of(R"(timestep 1e-4
-gravity 0 -9.81
-boundary box xlo -0.1 xhi 0.1 ylo 0 yhi 0.1 side_walls no
-source particle x 0 y 0.005 radius 0.005
-force hooke kn 1 damping 10
-run 2000
-)");
+  const std::string message = failure_of(test::kSinkingDisc + "run 2000\n");
   EXPECT_NE(message.find("blew up"), std::string::npos) << message;
   EXPECT_NE(message.find("wall -1 and particle 0"), std::string::npos) << message;
   EXPECT_NE(message.find("of the smaller radius"), std::string::npos) << message;

@@ -41,4 +41,13 @@ source point_source x 0 y 0.15 spread 0.005 rate 50 count 60 radii 0.005,0.007 s
 force overlap_area modulus 1e7 damping 0.3 friction 0.5
 )";
 
+// A disc on a floor too soft for it (kn = 1 N/m per metre cannot hold 0.2 kg): it sinks in, and
+// the run blows up at its check of step 100.
+inline const std::string kSinkingDisc = R"(timestep 1e-4
+gravity 0 -9.81
+boundary box xlo -0.1 xhi 0.1 ylo 0 yhi 0.1 side_walls no
+source particle x 0 y 0.005 radius 0.005
+force hooke kn 1 damping 10
+)";
+
 }  // namespace polydem::test
