@@ -23,7 +23,8 @@ class FileSource final : public Source {
  public:
   explicit FileSource(const FileSourceParameters& p) : p_(p) {}
   void insert(World& world) override;
-  bool makes_polygons() const override { return !p_.outlines.empty(); }
+  // Whether its rows are polygons is known only once the file is read, at insert(): it says
+  // false, so that a case of discs with an outlines file is not refused for a law of discs.
   // Whether it has placed its particles: a resumed run must not place them again.
   void save_state(StateWriter& out) const override { out.put(done_); }
   void load_state(StateReader& in, const World&) override { in.get(done_); }
