@@ -10,7 +10,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "validation"))
 from suite import profiles  # noqa: E402
-from suite.floor import heap_members, heap_shape  # noqa: E402
+from suite.floor import heap_floor_contacts, heap_members, heap_shape  # noqa: E402
 
 
 def measure(P, C):
@@ -18,10 +18,9 @@ def measure(P, C):
     column arrays), or a reason why there are none."""
     if C["_rows"] == 0 or "fy" not in C:
         return None, "contacts.csv has no contacts, or no fy column"
-    i, j = np.rint(C["i"]).astype(np.int64), np.rint(C["j"]).astype(np.int64)
-    heap = heap_members({"i": a, "j": b} for a, b in zip(i, j))
-    floor = [(x, fy) for a, b, x, fy in zip(i, j, C["x"], C["fy"]) if a == -1 and b in heap]
-    floor += [(x, -fy) for a, b, x, fy in zip(i, j, C["x"], C["fy"]) if b == -1 and a in heap]
+    rows = [{"i": round(a), "j": round(b), "x": x, "fy": fy} for a, b, x, fy in zip(C["i"], C["j"], C["x"], C["fy"])]
+    heap = heap_members(rows)
+    floor = heap_floor_contacts(rows, heap)
     members = np.isin(P["pid"], list(heap))
     if not floor or not members.any():
         return None, "no heap on the floor (no particles in contact with each other and the floor)"

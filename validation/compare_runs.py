@@ -17,24 +17,17 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from suite import profiles  # noqa: E402
-from suite.common import read_csv  # noqa: E402
-from suite.floor import bin_floor_contacts, heap_members, heap_shape  # noqa: E402
+from suite import dip  # noqa: E402
+from suite.floor import bin_floor_contacts  # noqa: E402
 
 WIDTHS = (0.05, 0.1, 0.2)
 
 
 def measure(run):
+    """The dip study's measurement of one run (suite/dip.py), and the centre/max ratios."""
     run = pathlib.Path(run)
-    summary = json.loads((run / "summary.json").read_text())
-    contacts = read_csv(run / "contacts.csv")
-    heap = heap_members(contacts)
-    floor = [(c["x"], c["fy"] if int(c["i"]) == -1 else -c["fy"]) for c in contacts
-             if (int(c["i"]) == -1 and int(c["j"]) in heap) or (int(c["j"]) == -1 and int(c["i"]) in heap)]
-    particles = [p for p in read_csv(run / "particles.csv") if int(p["id"]) in heap]
-    shape = heap_shape([(p["x"], p["y"], p["radius"]) for p in particles], 0.02)
-    density = 2500.0  # the heap cases' grains
-    weight = 9.81 * density * sum(p["area"] for p in particles)
-    centre = profiles.load_centre(floor)
+    m = dip.measure(run)
+    floor, centre = m["floor"], m["load_centre"]
     ratios = {}
     for w in WIDTHS:
         # Bins from a multiple of w below the centre, so that one bin is centred on it.
@@ -42,10 +35,8 @@ def measure(run):
         x, p = bin_floor_contacts([(x - centre, f) for x, f in floor], lo, -lo, w)
         middle = min(range(len(x)), key=lambda k: abs(x[k]))
         ratios[w] = p[middle] / max(p)
-    folded = profiles.folded_profile(floor, centre, shape["half_width"])
-    return {"summary": summary, "shape": shape, "floor_over_weight": sum(f for _, f in floor) / weight,
-            "strays": summary["particles"] - len(particles), "centre": centre, "ratios": ratios,
-            "folded_dip": profiles.dip(folded), "floor": floor}
+    return {**m, "summary": json.loads((run / "summary.json").read_text()), "ratios": ratios,
+            "folded_dip": profiles.dip(m["profile"])}
 
 
 def main():
@@ -64,9 +55,9 @@ def main():
     for label, run in zip(labels, args.runs):
         m = measure(run)
         measured.append((label, m))
-        s, sh = m["summary"], m["shape"]
+        s = m["summary"]
         print(f"| {label} | {s['particles']} ({m['strays']}) | {s.get('settled_time') or float('nan'):.2f} | "
-              f"{sh['height']:.4f} | {sh['half_width']:.4f} | {sh['angle_deg']:.2f} | {m['floor_over_weight']:.4f} | "
+              f"{m['height']:.4f} | {m['half_width']:.4f} | {m['angle_deg']:.2f} | {m['floor_over_weight']:.4f} | "
               + " | ".join(f"{m['ratios'][w]:.2f}" for w in WIDTHS) + f" | {m['folded_dip']:.2f} |")
     if args.plot:
         import matplotlib
@@ -74,7 +65,7 @@ def main():
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(8, 4.5))
         for label, m in measured:
-            x, p = bin_floor_contacts([(x - m["centre"], f) for x, f in m["floor"]], -1.525, 1.525, 0.05)
+            x, p = bin_floor_contacts([(x - m["load_centre"], f) for x, f in m["floor"]], -1.525, 1.525, 0.05)
             ax.step(x, p, where="mid", label=label)
         ax.set_xlabel("x - x_c (m)   (x_c: the load centre)")
         ax.set_ylabel("p (Pa), bins of 0.05 m")

@@ -32,7 +32,7 @@ import sys
 
 from . import profiles, runner
 from .common import VALIDATION, RunFailed, polydem_binary, read_csv, run_logged, write_csv
-from .floor import heap_members, heap_shape
+from .floor import heap_floor_contacts, heap_members, heap_shape
 
 CASES = {"point": VALIDATION / "cases" / "dip_point.case", "rain": VALIDATION / "cases" / "dip_rain.case"}
 # The rain's band starts RAIN_BAND times the pour's half-width R_POUR wide on each side, at N
@@ -100,7 +100,7 @@ def run_one(source, variables, directory, record_path, threads):
     version = subprocess.run([str(polydem_binary()), "--version"], capture_output=True, text=True).stdout.strip()
     record = {**key, "polydem": version, "state_hash": summary["state_hash"], "steps": summary["steps"],
               "settled_time": summary.get("settled_time"), "threads": summary["threads"],
-              "wall": wall, "resumed": resume, **measure(directory)}
+              "wall": wall, "resumed": resume, **measure(directory / "raw")}
     record_path.parent.mkdir(parents=True, exist_ok=True)
     tmp = record_path.with_suffix(".tmp")
     tmp.write_text(json.dumps(record) + "\n")
@@ -108,18 +108,14 @@ def run_one(source, variables, directory, record_path, threads):
     return {**record, "skipped": False}
 
 
-def measure(directory):
-    """One finished run: its heap's folded profile, shape and load."""
-    raw = pathlib.Path(directory) / "raw"
+def measure(run_dir):
+    """One finished run (polydem's output directory): its heap's folded profile, shape and load."""
+    raw = pathlib.Path(run_dir)
     contacts = read_csv(raw / "contacts.csv")
     heap = heap_members(contacts)
-    floor = []
-    for c in contacts:  # the force on body j; the floor is body -1
-        if int(c["i"]) == -1 and int(c["j"]) in heap:
-            floor.append((c["x"], c["fy"]))
-        elif int(c["j"]) == -1 and int(c["i"]) in heap:
-            floor.append((c["x"], -c["fy"]))
-    particles = [p for p in read_csv(raw / "particles.csv") if int(p["id"]) in heap]
+    floor = heap_floor_contacts(contacts, heap)
+    everyone = read_csv(raw / "particles.csv")
+    particles = [p for p in everyone if int(p["id"]) in heap]
     if not particles or not floor:
         raise ValueError("no heap: no particles in contact with each other and the floor")
     shape = heap_shape([(p["x"], p["y"], p["radius"]) for p in particles], 0.02)
@@ -130,7 +126,7 @@ def measure(directory):
     return {"floor": floor, "profile": profiles.folded_profile(floor, centre, shape["half_width"]).tolist(),
             "half_width": shape["half_width"], "height": shape["height"], "angle_deg": shape["angle_deg"],
             "load_centre": centre, "floor_over_weight": load / weight, "particles": len(particles),
-            "strays": len(read_csv(raw / "particles.csv")) - len(particles)}
+            "strays": len(everyone) - len(particles)}
 
 
 def run(directory, codes, processes, jobs, seeds, particles, sources=("point", "rain"), variables=None):

@@ -100,3 +100,16 @@ def heap_members(contacts):
     for a in list(parent):
         groups.setdefault(root(a), set()).add(a)
     return max(groups.values(), key=len) if groups else set()
+
+
+def heap_floor_contacts(contacts, heap):
+    """(x, load) of the floor's contacts (body -1) with the heap's particles `heap`: the load the
+    floor bears, pressing down positive (a contact row gives the force on its body j)."""
+    floor = []
+    for c in contacts:
+        i, j = int(c["i"]), int(c["j"])
+        if i == -1 and j in heap:
+            floor.append((c["x"], c["fy"]))
+        elif j == -1 and i in heap:
+            floor.append((c["x"], -c["fy"]))
+    return floor
