@@ -105,7 +105,8 @@ class ForceLaw : public Stage {
   // `touching` where it finds none. A narrowphase may then pass on, unmeasured, the polygon pairs
   // that touched at the last step (contact_detection.hpp): the law's verdict replaces its own.
   virtual bool confirms_polygon_overlap() const { return false; }
-  // The law for `polydem export`, if other codes have its counterpart.
+  // The law for `polydem export`, if other codes have its counterpart; throws std::runtime_error
+  // (with the reason) when they have it but not as this case sets it.
   virtual std::optional<ExportedLaw> exported() const { return std::nullopt; }
 };
 

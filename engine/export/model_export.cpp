@@ -83,7 +83,12 @@ std::size_t export_model(CaseScript& script, Simulation& sim, const ExportOption
   if (!first_run) throw ExportError(script.path + ": the case has no 'run'; nothing to export");
   const World& w = sim.world();
   const ForceLaw* force = sim.force();
-  const std::optional<ExportedLaw> law = force ? force->exported() : std::nullopt;
+  std::optional<ExportedLaw> law;
+  try {
+    if (force) law = force->exported();
+  } catch (const std::runtime_error& e) {  // a law the peers have, set in a way they do not
+    throw ExportError(script.path + ": " + e.what());
+  }
   if (!force)
     throw ExportError(script.path + ": the case has no 'force' line (the default is hooke with a restitution); "
                       "give 'force hooke ... damping GAMMA_N' to export it");

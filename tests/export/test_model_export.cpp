@@ -113,6 +113,9 @@ TEST(ModelExport, RefusesWhatThePeersCannotRunWithTheFix) {
   std::string area = kPour;
   area.replace(area.find("force hooke kn 1e5 damping 10"), 29, "force overlap_area modulus 1e7");
   expect_refused(area, "no counterpart");
+  std::string wall = kPour;
+  wall.replace(wall.find("damping 10"), 10, "damping 10 wall_friction 0.1");
+  expect_refused(wall, "one friction for grains and walls");
   std::string rain = kPour;
   const std::size_t line = rain.find("source point_source");
   rain.replace(line, rain.find('\n', line) - line, "source rain xlo -0.5 xhi 0.5 y 0.5 count 12 per_layer 1 period 0.1");

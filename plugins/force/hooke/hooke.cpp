@@ -62,14 +62,18 @@ void HookeForce::compute_range(World& world, std::size_t begin, std::size_t end)
 
     const Vec2 t = contact_tangent(n);
     const double ct = p_.tangential_damping ? cn : 0.0;
-    const double ft =
-        tangential_spring_force(c.tangential_spring, v_rel.dot(t), dt, p_.kt, ct, p_.friction * fn, update_history);
+    const double mu = b.fixed(i) || b.fixed(j) ? p_.wall_friction : p_.friction;
+    const double ft = tangential_spring_force(c.tangential_spring, v_rel.dot(t), dt, p_.kt, ct, mu * fn, update_history);
     const Vec2 f = fn * n + ft * t;  // on j
     loads[k] = ContactLoad{f, -cross(ri, f), cross(rj, f)};
   }
 }
 
 std::optional<ExportedLaw> HookeForce::exported() const {
+  // The translators give the walls the grains' coefficient (one material in every peer).
+  if (p_.wall_friction != p_.friction)
+    throw std::runtime_error("force hooke: wall_friction differs from friction, and the exported model has one "
+                             "friction for grains and walls; export the case without wall_friction");
   ExportedLaw law{"hooke", {{"kn", p_.kn}, {"kt", p_.kt}, {"friction", p_.friction}},
                   {{"tangential_damping", p_.tangential_damping}}};
   // Exactly one of the two damping forms, so a reader cannot take the wrong one.

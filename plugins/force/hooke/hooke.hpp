@@ -6,6 +6,7 @@
 //   F_n = max(0, kn * delta - c_n * v_n)            delta = overlap, v_n = separation speed
 //   xi  += v_t * dt                                  tangential spring: a stretch along the tangent
 //   F_t = -kt * xi - c_t * v_t,  |F_t| <= mu * F_n   on slip the spring is cut back to the cap
+//                                                    (mu: wall_friction against a fixed body)
 //
 // The damping c_n is either `damping` (gamma_n, 1/s) times the pair's reduced mass, as in
 // LIGGGHTS hooke/stiffness, or derived per pair from `restitution` so that a binary collision
@@ -23,6 +24,7 @@ struct HookeParameters {
   double gamma_n = -1;       // 1/s, LIGGGHTS-style; < 0 when the ratio is used instead
   bool tangential_damping = true;
   double friction = 0.5;
+  double wall_friction = 0.5;  // mu against a fixed body (floor, walls); the case's default: friction
 };
 
 // Restitution of a binary collision under the clipped linear law for damping ratio zeta < 1.

@@ -15,6 +15,7 @@ void register_hooke(Registry& registry) {
       {"damping", ParamType::Real, "", "1/s", "gamma_n, times the reduced mass (instead of restitution)", {}, 0.0, {}},
       {"tangential_damping", ParamType::Flag, "yes", "", "damp the tangential motion with the normal coefficient", {}, {}, {}},
       {"friction", ParamType::Real, "0.5", "", "Coulomb friction coefficient mu", {}, 0.0, {}},
+      {"wall_friction", ParamType::Real, "", "", "mu against a fixed body (floor, walls, fixed particles); default friction", {}, 0.0, {}},
   };
   info.create = [](const ParamSet& p) {
     if (p.given("restitution") && p.given("damping"))
@@ -26,6 +27,7 @@ void register_hooke(Registry& registry) {
     else h.damping_ratio = damping_ratio_for_restitution(p.real("restitution"));
     h.tangential_damping = p.flag("tangential_damping");
     h.friction = p.real("friction");
+    h.wall_friction = p.has("wall_friction") ? p.real("wall_friction") : h.friction;
     return std::make_unique<HookeForce>(h);
   };
   registry.add(std::move(info));

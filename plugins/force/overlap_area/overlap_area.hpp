@@ -7,7 +7,8 @@
 //   elastic     F_e = E A / L_c,    L_c = 4 r_i r_j / (r_i + r_j),  r = |C - centre of mass|
 //               against a fixed body (wall, floor): L_c = 4 r_i, the limit r_j -> infinity
 //   damping     F_d = gamma sqrt(m_eff E) (dA/dt) / L_c,            F_n = max(0, F_e + F_d)
-//   friction    Cundall-Strack spring, kt = 2/7 E, capped at mu F_n, viscous ct = gamma sqrt(m_eff kt)
+//   friction    Cundall-Strack spring, kt = 2/7 E, capped at mu F_n, viscous ct = gamma sqrt(m_eff kt);
+//               mu is wall_friction against a fixed body, friction between free ones
 //
 // All forces act at C, so torques balance about any point. Discs share cases with polygons: a
 // disc-disc overlap is the exact lens, a disc-polygon overlap the circular segment cut by the
@@ -24,6 +25,7 @@ struct OverlapAreaParameters {
   double modulus = 1e7;  // E, N/m^2 (2D, per unit depth)
   double damping = 0.2;  // gamma
   double friction = 0.5;
+  double wall_friction = 0.5;  // mu against a fixed body (floor, walls); the case's default: friction
   bool tangential_damping = true;
 };
 

@@ -137,7 +137,8 @@ void OverlapAreaForce<Clip>::compute_range(World& world, std::size_t begin, std:
     const Vec2 v_rel = (b.velocity[j] + cross(b.omega[j], rj)) - (b.velocity[i] + cross(b.omega[i], ri));
     const Vec2 t = contact_tangent(n);
     const double ct = tangential_damping * root_m_e;  // gamma sqrt(m_eff kt), kt = 2/7 E
-    const double ft = tangential_spring_force(c.tangential_spring, v_rel.dot(t), dt, kt, ct, p_.friction * fn, update);
+    const double mu = b.fixed(i) || b.fixed(j) ? p_.wall_friction : p_.friction;
+    const double ft = tangential_spring_force(c.tangential_spring, v_rel.dot(t), dt, kt, ct, mu * fn, update);
     if (update) c.old_area = g.area;
     const Vec2 f = fn * n + ft * t;  // on j
     c.point = g.centroid;

@@ -185,6 +185,21 @@ TEST(Hooke, SlidingDiscStartsRollingAtTheAnalyticTimeAndSpeed) {
   EXPECT_NEAR(-w.bodies.omega[i] * r, w.bodies.velocity[i].x(), 1e-3);
 }
 
+TEST(Hooke, SlidingDiscRollsWithTheFloorsWallFriction) {
+  // The same analytic slide as above with mu = wall_friction = 0.3 on the floor, and the grains'
+  // friction 0.9 unused (the only contact is with the floor): rolling from v0 / (3 mu g) at 2 v0 / 3.
+  const double mu = 0.3, g = 9.81, v0 = 1.0, r = 0.01, kn = 1e7;
+  auto run = setup("hooke kn 1e7 restitution 0.5 friction 0.9 wall_friction 0.3", 1e-6,
+                   "gravity 0 -9.81\nboundary box xlo -1 xhi 2 ylo 0 yhi 1 side_walls no");
+  World& w = run->world();
+  const double m = 2500 * M_PI * r * r;
+  const std::size_t i = add_disc(w, r, Vec2(0, r - m * g / kn), Vec2(v0, 0));
+  run->sim->run(50000, 50000, nullptr);  // t = 0.05 s, still sliding
+  EXPECT_NEAR(w.bodies.velocity[i].x(), v0 - mu * g * 0.05, 1e-3);
+  run->sim->run(150000, 150000, nullptr);  // t = 0.2 s, rolling since 0.113 s
+  EXPECT_NEAR(w.bodies.velocity[i].x(), 2 * v0 / 3, 1e-3 * 2 * v0 / 3);
+}
+
 TEST(Hooke, NoForceWithoutOverlapAndNeverAttractive) {
   auto run = setup("hooke kn 1e6 restitution 0.3", 1e-6);
   World& w = run->world();

@@ -1,7 +1,8 @@
 // The overlap_area force law against its formulas, written out here (docs/physics.md):
 //
 //   F_n = E A / L_c + gamma sqrt(m_eff E) (dA/dt) / L_c,   L_c = 4 r_i r_j / (r_i + r_j),
-//   against a fixed body L_c = 4 r_i;  k_t = 2/7 E,  c_t = gamma sqrt(m_eff k_t),  |F_t| <= mu F_n.
+//   against a fixed body L_c = 4 r_i;  k_t = 2/7 E,  c_t = gamma sqrt(m_eff k_t),  |F_t| <= mu F_n
+//   (mu = wall_friction against a fixed body).
 //
 // Each expected value comes from the geometry of the case (overlap rectangles of axis-aligned
 // squares, a circular segment) and these formulas, never from the program's own output, so a
@@ -252,8 +253,9 @@ struct SpringForce {
   double along_t, normal, along_x;
 };
 
-SpringForce stretched_spring_force(double stretch, double slide_speed, double gamma) {
-  auto run = setup("overlap_area modulus 1e7 friction 0.5 damping " + exact(gamma), 1e-6,
+SpringForce stretched_spring_force(double stretch, double slide_speed, double gamma,
+                                   const std::string& friction = "friction 0.5") {
+  auto run = setup("overlap_area modulus 1e7 " + friction + " damping " + exact(gamma), 1e-6,
                    "boundary box xlo -1 xhi 1 ylo 0 yhi 1 side_walls no thickness 0.02");
   World& w = run->world();
   const double depth = 1e-4;
@@ -284,6 +286,34 @@ TEST(OverlapAreaLaw, CoulombCapsTheTangentialForce) {
     const SpringForce f = stretched_spring_force(sign * stretch, 0, 0);
     EXPECT_NEAR(f.along_t, -sign * mu * f.normal, 1e-12 * f.normal);
   }
+}
+
+TEST(OverlapAreaLaw, WallFrictionCapsTheFloorContact) {
+  // wall_friction where given, else the grains' friction.
+  const double stretch = 1e-3;
+  for (const auto& [words, mu_wall] : {std::pair<std::string, double>{"friction 0.9 wall_friction 0.2", 0.2},
+                                       std::pair<std::string, double>{"friction 0.3", 0.3}})
+    for (double sign : {1.0, -1.0}) {
+      const SpringForce f = stretched_spring_force(sign * stretch, 0, 0, words);
+      EXPECT_NEAR(f.along_t, -sign * mu_wall * f.normal, 1e-12 * f.normal) << words;
+    }
+}
+
+TEST(OverlapAreaLaw, WallFrictionLeavesContactsBetweenFreeBodies) {
+  // Two free squares overlapping by a 0.02 x 1e-4 rectangle, the spring stretched far past the
+  // cap: |F_t| = friction F_n, not wall_friction F_n.
+  auto run = setup("overlap_area modulus 1e7 damping 0 friction 0.9 wall_friction 0.2", 1e-6);
+  World& w = run->world();
+  add_polygon(w, square(Vec2(0, 0), kSide));
+  add_polygon(w, square(Vec2(0, kSide - 1e-4), kSide));
+  std::size_t k = only_contact(*run);
+  Contact& c = w.contacts.records()[k];
+  c.tangential_spring = 1e-3;
+  c.old_area = kSide * 1e-4;
+  k = only_contact(*run);
+  const Vec2 f = w.contacts.loads()[k].force, n = w.contacts.records()[k].normal;
+  ASSERT_GT(f.dot(n), 0);
+  EXPECT_NEAR(std::abs(f.dot(perp(n))), 0.9 * f.dot(n), 1e-12 * f.dot(n));
 }
 
 TEST(OverlapAreaLaw, TangentialDashpotIsGammaRootMassTimesKt) {
