@@ -106,6 +106,10 @@ add_test(NAME Validation.ProfileStatistics
 add_test(NAME Validation.DipTiny
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_dip_tiny.py
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/dip_tiny)
-set_tests_properties(Validation.DipTiny PROPERTIES
+# The dip_where study's pipeline: the base and one choice, 4 seeds of 200 heptagons each.
+add_test(NAME Validation.DipWhereTiny
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_dip_where_tiny.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/dip_where_tiny)
+set_tests_properties(Validation.DipTiny Validation.DipWhereTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
 add_subdirectory(fuzz)

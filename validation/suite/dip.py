@@ -48,6 +48,10 @@ WEIGHT_TOLERANCE = 0.02
 CHECKPOINT_EVERY = 100000  # steps: 2 s of a heap's time, a few minutes of a 4500-grain run
 
 
+class NotRecorded(RunFailed):
+    """--analyse-only met a run without its record: a run not yet done, not a failed one."""
+
+
 def case_variables():
     """The names both dip cases declare with `variable` lines."""
     names = [set(line.split()[1] for line in path.read_text().splitlines() if line.startswith("variable "))
@@ -79,7 +83,7 @@ def run_one(source, variables, directory, record_path, threads):
         if {k: record.get(k) for k in key} == key:
             return {**record, "skipped": True}
     if runner.ANALYSE_ONLY:
-        raise RunFailed(f"--analyse-only: no record of a finished run in {record_path}")
+        raise NotRecorded(f"--analyse-only: no record of a finished run in {record_path}")
     started = directory / "started.json"
     resume = (started.exists() and json.loads(started.read_text()) == key
               and any((directory / "raw" / "checkpoint").glob("*.ckpt")))
@@ -119,6 +123,8 @@ def measure(run_dir):
     if not particles or not floor:
         raise ValueError("no heap: no particles in contact with each other and the floor")
     shape = heap_shape([(p["x"], p["y"], p["radius"]) for p in particles], 0.02)
+    if not (shape["half_width"] > 0 and math.isfinite(shape["half_width"])):
+        raise ValueError(f"no heap's flanks to fit ({len(particles)} grains on the floor): too few grains for a heap")
     density = 2500.0
     weight = 9.81 * density * sum(p["area"] for p in particles)
     load = sum(f for _, f in floor)
@@ -129,68 +135,87 @@ def measure(run_dir):
             "strays": len(everyone) - len(particles)}
 
 
+def execute(tasks, processes, jobs, label="dip"):
+    """Runs tasks {key: (source, variables, run directory, record path)}, `jobs` at once with
+    `processes` threads each; returns {key: record, or {"error": message}}."""
+    def one(key):
+        source, variables, directory, record_path = tasks[key]
+        record = run_one(source, variables, directory, record_path, processes)
+        print(f"{label}: {' '.join(map(str, key))} {'kept' if record['skipped'] else 'done'} ({record['wall']:.0f} s)",
+              file=sys.stderr, flush=True)
+        return record
+
+    outcome = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {pool.submit(one, key): key for key in tasks}
+        for future in concurrent.futures.as_completed(futures):
+            key = futures[future]
+            try:
+                outcome[key] = future.result()
+            except NotRecorded as e:
+                outcome[key] = {"not_run": str(e)}
+            except (RunFailed, OSError, ValueError, KeyError, ZeroDivisionError) as e:
+                outcome[key] = {"error": f"{type(e).__name__}: {e}" if not isinstance(e, RunFailed) else str(e)}
+    return outcome
+
+
+def collect(case, seed, o, results, runs, measured):
+    """One task's outcome into the suite's results and runs, and its measurement into `measured`.
+    A run not yet done (--analyse-only) is listed in the runs, neither a result nor a failure."""
+    if "not_run" in o:
+        runs.append({"case": case, "code": "polydem", "not_run": o["not_run"]})
+        return
+    if "error" in o:
+        runs.append({"case": case, "code": "polydem", "error": o["error"]})
+        results.append({"case": case, "code": "polydem", "metric": "run", "value": None, "reference": None,
+                        "tolerance": None, "pass": False, "error": o["error"]})
+        return
+    runs.append({"case": case, "code": "polydem", "wall": o["wall"], "skipped": o["skipped"],
+                 "threads": o["threads"], "state_hash": o["state_hash"]})
+    # Binned again from the record's floor contacts, so that a change of the bins applies to
+    # every record, old or new.
+    profile = profiles.folded_profile(o["floor"], o["load_centre"], o["half_width"]).tolist()
+    measured.append({"seed": seed, **o, "profile": profile})
+
+
+def ensemble_results(case, ms, results):
+    """An ensemble's rows: the floor's load against the weight (judged), the dip with its
+    intervals and the heap's shape (reported). Returns the dip's statistics."""
+    worst = max(abs(m["floor_over_weight"] - 1) for m in ms)
+    results.append({"case": case, "code": "polydem", "metric": "floor_over_weight_worst",
+                    "value": worst, "reference": 0.0, "tolerance": WEIGHT_TOLERANCE,
+                    "pass": bool(worst <= WEIGHT_TOLERANCE)})
+    d = profiles.dip_with_interval([m["profile"] for m in ms])
+    results.append({"case": case, "code": "polydem", "metric": "dip_D", "value": d["D"],
+                    "reference": 0.0, "tolerance": None, "interval_90": [d["low"], d["high"]],
+                    "seeds": len(ms), "pass": True, "reported": True})
+    results.append({"case": case, "code": "polydem", "metric": "dip_D_cross_fitted", "value": d["D_x"],
+                    "reference": 0.0, "tolerance": None, "interval_90": [d["low_x"], d["high_x"]],
+                    "verdict": d["verdict"], "seeds": len(ms), "pass": True, "reported": True})
+    for metric in ("height", "half_width", "angle_deg"):
+        v = [m[metric] for m in ms]
+        results.append({"case": case, "code": "polydem", "metric": metric + "_mean",
+                        "value": statistics.mean(v), "reference": None, "tolerance": None,
+                        "standard_error": standard_error(v), "pass": True, "reported": True})
+    return d
+
+
 def run(directory, codes, processes, jobs, seeds, particles, sources=("point", "rain"), variables=None):
     """The suite. `processes`: threads per run; `jobs`: runs at once."""
     directory = pathlib.Path(directory).resolve()  # polydem runs in each run's own directory
     variables = variables or {}
     # Seed by seed, both constructions of a seed together, so that a study stopped early has as
     # many seeds of each.
-    tasks = [(source, seed) for seed in range(1, seeds + 1) for source in sources]
-    outcome, measured = {}, {s: [] for s in sources}
-
-    def one(task):
-        source, seed = task
-        record = run_one(source, study_variables(particles, seed, variables), directory / source / f"seed{seed}",
-                         directory.parent / "measured" / f"{source}_seed{seed}.json", processes)
-        print(f"dip: {source} seed {seed} {'kept' if record['skipped'] else 'done'} ({record['wall']:.0f} s)",
-              file=sys.stderr, flush=True)
-        return record
-
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = {pool.submit(one, t): t for t in tasks}
-        for future in concurrent.futures.as_completed(futures):
-            task = futures[future]
-            try:
-                outcome[task] = future.result()
-            except (RunFailed, OSError, ValueError, KeyError, ZeroDivisionError) as e:
-                outcome[task] = {"error": f"{type(e).__name__}: {e}" if not isinstance(e, RunFailed) else str(e)}
-
-    results, runs = [], []
-    for source, seed in tasks:
-        case = f"dip_{source}_seed{seed}"
-        o = outcome[(source, seed)]
-        if "error" in o:
-            runs.append({"case": case, "code": "polydem", "error": o["error"]})
-            results.append({"case": case, "code": "polydem", "metric": "run", "value": None, "reference": None,
-                            "tolerance": None, "pass": False, "error": o["error"]})
-            continue
-        runs.append({"case": case, "code": "polydem", "wall": o["wall"], "skipped": o["skipped"],
-                     "threads": o["threads"], "state_hash": o["state_hash"]})
-        # Binned again from the record's floor contacts, so that a change of the bins applies to
-        # every record, old or new.
-        profile = profiles.folded_profile(o["floor"], o["load_centre"], o["half_width"]).tolist()
-        measured[source].append({"seed": seed, **o, "profile": profile})
-    stats = {}
-    for source, ms in measured.items():
-        if not ms:
-            continue
-        worst = max(abs(m["floor_over_weight"] - 1) for m in ms)
-        results.append({"case": f"dip_{source}", "code": "polydem", "metric": "floor_over_weight_worst",
-                        "value": worst, "reference": 0.0, "tolerance": WEIGHT_TOLERANCE,
-                        "pass": bool(worst <= WEIGHT_TOLERANCE)})
-        d = profiles.dip_with_interval([m["profile"] for m in ms])
-        stats[source] = d
-        results.append({"case": f"dip_{source}", "code": "polydem", "metric": "dip_D", "value": d["D"],
-                        "reference": 0.0, "tolerance": None, "interval_90": [d["low"], d["high"]],
-                        "seeds": len(ms), "pass": True, "reported": True})
-        results.append({"case": f"dip_{source}", "code": "polydem", "metric": "dip_D_cross_fitted", "value": d["D_x"],
-                        "reference": 0.0, "tolerance": None, "interval_90": [d["low_x"], d["high_x"]],
-                        "verdict": d["verdict"], "seeds": len(ms), "pass": True, "reported": True})
-        for metric in ("height", "half_width", "angle_deg"):
-            v = [m[metric] for m in ms]
-            results.append({"case": f"dip_{source}", "code": "polydem", "metric": metric + "_mean",
-                            "value": statistics.mean(v), "reference": None, "tolerance": None,
-                            "standard_error": standard_error(v), "pass": True, "reported": True})
+    tasks = {(source, f"seed {seed}"): (source, study_variables(particles, seed, variables),
+                                        directory / source / f"seed{seed}",
+                                        directory.parent / "measured" / f"{source}_seed{seed}.json")
+             for seed in range(1, seeds + 1) for source in sources}
+    outcome = execute(tasks, processes, jobs)
+    results, runs, measured = [], [], {s: [] for s in sources}
+    for seed in range(1, seeds + 1):
+        for source in sources:
+            collect(f"dip_{source}_seed{seed}", seed, outcome[(source, f"seed {seed}")], results, runs, measured[source])
+    stats = {source: ensemble_results(f"dip_{source}", ms, results) for source, ms in measured.items() if ms}
     if measured.get("point") and measured.get("rain"):
         for metric in ("height", "half_width"):
             ratio = (statistics.mean(m[metric] for m in measured["rain"])

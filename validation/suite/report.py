@@ -37,7 +37,8 @@ def write(out, summary):
             lines += [f"- {r['case']} / {r['code']}:", "```", r["error"], "```"]
     walls = collections.defaultdict(list)
     for run in summary.get("runs", []):
-        walls[run["code"]].append(run.get("wall", 0.0))
+        if run.get("wall") is not None:  # a failed run has no wall time
+            walls[run["code"]].append(run["wall"])
     lines += ["", "## Wall times (start-up and output included)", "", "| code | runs | total s | mean s |", "|---|---|---|---|"]
     for code, w in walls.items():
         lines.append(f"| {code} | {len(w)} | {sum(w):.1f} | {sum(w) / len(w):.1f} |")
