@@ -4,10 +4,14 @@
 // what a roundish heptagon measured at 16 000 and 64 000 (2.32 kB, `polydem bench`'s
 // peak_bytes_per_particle, 2026-12-18): the store's arrays with Gear's derivatives, a shape of
 // its own, its corners in its own frame and posed, about two contacts and the broadphase's
-// entries. Discs take less, polygons of more corners more. Measured figures are in README.md
-// (Benchmarks).
-#include <cstddef>
+// entries. Discs take less, polygons of more corners more. Measured figures are in
+// bench/README.md.
 #include <unistd.h>
+
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace polydem {
 
@@ -17,6 +21,20 @@ inline constexpr double kBytesPerParticleEstimate = 2400;
 inline double physical_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+// Refuses a grid whose size follows from a parameter (a bin, a cell) when it would need more
+// than half this machine's memory: a typo such as 1e-9 for 1e-3 then gets a message with the
+// sizes and the remedy, not std::bad_alloc or the kernel's OOM killer. `what` says what the grid
+// is ("1.2e+09 bins of 1e-09 m"); `bytes` may be inf or nan (a parameter of 0 or 1e-300).
+inline void refuse_oversized_grid(const std::string& what, double bytes, const std::string& remedy) {
+  const double have = physical_memory_bytes();
+  if (bytes <= 0.5 * have || (have <= 0 && bytes < 1e12)) return;
+  std::ostringstream m;
+  m.precision(3);
+  m << what << " need about " << bytes / (1 << 30) << " GiB; this machine has " << have / (1 << 30) << " GiB: "
+    << remedy;
+  throw std::runtime_error(m.str());
 }
 
 }  // namespace polydem

@@ -33,7 +33,7 @@ Simulation::Simulation(const Registry& registry, TaskSystem& tasks) : registry_(
 
 Simulation::~Simulation() = default;
 
-void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act) {
+void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act, const CaseLocation* where) {
   // One slot per kind for the four core stages (a later line replaces the stage in place).
   auto single = [&](Stage* s) {
     for (StageSlot& slot : slots_)
@@ -44,7 +44,11 @@ void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage,
     slots_.push_back({to_string(info.kind), info.name, s});
   };
   switch (info.kind) {
-    case StageKind::Broadphase: broadphase_ = stage_cast<Broadphase>(std::move(stage), info); single(broadphase_.get()); break;
+    case StageKind::Broadphase:
+      broadphase_ = stage_cast<Broadphase>(std::move(stage), info);
+      single(broadphase_.get());
+      broadphase_where_ = where ? std::optional<CaseLocation>(*where) : std::nullopt;
+      break;
     case StageKind::Narrowphase: narrowphase_ = stage_cast<Narrowphase>(std::move(stage), info); single(narrowphase_.get()); break;
     case StageKind::Force: force_ = stage_cast<ForceLaw>(std::move(stage), info); single(force_.get()); break;
     case StageKind::Integrator: integrator_ = stage_cast<Integrator>(std::move(stage), info); single(integrator_.get()); break;
@@ -64,6 +68,7 @@ void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage,
     case StageKind::Probe:
     case StageKind::Output:
       observers_.push_back(stage_cast<Observer>(std::move(stage), info));
+      observer_where_.push_back(where ? std::optional<CaseLocation>(*where) : std::nullopt);
       slots_.push_back({to_string(info.kind), info.name, observers_.back().get()});
       break;
   }
@@ -103,7 +108,7 @@ void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor)
     case CommandType::Sort: sort_every_ = c.sort_every; break;
     case CommandType::Stage:
       try {
-        add_stage(*c.plugin, std::move(c.stage));
+        add_stage(*c.plugin, std::move(c.stage), true, &c.where);
       } catch (const CaseError&) {
         throw;
       } catch (const std::exception& e) {
@@ -148,7 +153,7 @@ bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor
   integrator_->start(world_);
   if (!observed_start_) {
     observed_start_ = true;
-    for (auto& o : observers_) o->observe(world_);
+    observe_all();
   }
   timers_.lap(StagePart::Observe);
   if (settle) {
@@ -252,7 +257,8 @@ bool Simulation::find_contacts() {
   // A pair set the broadphase did not change, which the table was staged with last (nothing
   // renumbered or restored it since), needs no compare: at 64 000 discs the copy and compare
   // of an unchanged set took 0.4 ms a step, serial.
-  const Broadphase::Found found = broadphase_->current_pairs(world_, tasks_, pairs_);
+  Broadphase::Found found;
+  at_line(broadphase_where_, broadphase_.get(), [&] { found = broadphase_->current_pairs(world_, tasks_, pairs_); });
   ContactTable& table = world_.contacts;
   const bool changed = (found.changed || table.key_version() != staged_keys_) && table.stage(*found.pairs);
   staged_keys_ = table.key_version();
@@ -350,7 +356,7 @@ void Simulation::step(bool fuse_next) {
   world_.time += world_.dt;
   ++world_.step;
   if (world_.step % 100 == 0) check_state();
-  for (auto& o : observers_) o->observe(world_);
+  observe_all();
   timers_.lap(StagePart::Observe);
 }
 
@@ -483,8 +489,30 @@ void Simulation::check_overlaps() const {
   }
 }
 
+template <class F>
+void Simulation::at_line(const std::optional<CaseLocation>& where, const Stage* stage, F&& f) {
+  if (!where) return f();
+  try {
+    f();
+  } catch (const CaseError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    for (const StageSlot& slot : slots_)
+      if (slot.stage == stage && what.rfind(slot.kind + " " + slot.name, 0) != 0)  // unless it names itself
+        what = slot.kind + " '" + slot.name + "': " + what;
+    throw CaseError(*where, what);
+  }
+}
+
+void Simulation::observe_all() {
+  for (std::size_t k = 0; k < observers_.size(); ++k)
+    at_line(observer_where_[k], observers_[k].get(), [&] { observers_[k]->observe(world_); });
+}
+
 void Simulation::finish() {
-  for (auto& o : observers_) o->finish(world_);
+  for (std::size_t k = 0; k < observers_.size(); ++k)
+    at_line(observer_where_[k], observers_[k].get(), [&] { observers_[k]->finish(world_); });
 }
 
 std::vector<std::pair<std::string, std::string>> Simulation::pipeline() const {

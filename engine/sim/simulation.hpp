@@ -140,7 +140,10 @@ class Simulation {
 
  private:
   // `act`: let a source insert and a boundary create its walls now (not when resuming).
-  void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act = true);
+  // `where`: the case line that made the stage (none for a default stage); an error the stage
+  // throws as the run goes (observing, finishing, finding pairs) is reported at that line.
+  void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act = true,
+                 const CaseLocation* where = nullptr);
   void execute_from(CaseScript& script, std::size_t first, RunMonitor* monitor);
   // The steps of the current run command from position_.steps_done on; see run().
   bool advance(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle);
@@ -204,6 +207,12 @@ class Simulation {
   std::vector<std::unique_ptr<Source>> sources_;
   std::vector<std::unique_ptr<Boundary>> boundaries_;
   std::vector<std::unique_ptr<Observer>> observers_;
+  std::vector<std::optional<CaseLocation>> observer_where_;  // per observer: its case line
+  std::optional<CaseLocation> broadphase_where_;
+  // Calls f() and reports a std::exception out of it (not a CaseError) at `where`, naming the stage.
+  template <class F>
+  void at_line(const std::optional<CaseLocation>& where, const Stage* stage, F&& f);
+  void observe_all();
   // Every stage in use, in the order the case declared them (a replaced one keeps its place):
   // the summary's pipeline and the order of the stages' checkpoint blocks.
   struct StageSlot {

@@ -114,7 +114,7 @@ void Simulation::restore(CaseScript& script, StateReader& in) {
       case CommandType::Timestep: world_.dt = c.timestep; break;
       case CommandType::Gravity: world_.gravity = c.gravity; break;
       case CommandType::Sort: sort_every_ = c.sort_every; break;
-      case CommandType::Stage: add_stage(*c.plugin, std::move(c.stage), /*act=*/false); break;
+      case CommandType::Stage: add_stage(*c.plugin, std::move(c.stage), /*act=*/false, &c.where); break;
       case CommandType::Run: ensure_core_stages(); break;  // as run() did when it started
     }
   }

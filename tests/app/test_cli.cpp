@@ -141,6 +141,33 @@ run 10
 
 // One run at a time in an --out: a second is refused naming the first's pid and touches none of
 // its files; a lock left by a killed run is no lock; an unwritable --out fails before a step.
+// A grid sized from a parameter (a bin, a cell) that cannot fit in memory is refused at its line
+// with the sizes and the remedy, as the sources refuse a count; before, each of these grew to
+// gigabytes and ended in std::bad_alloc or the kernel's OOM killer.
+TEST(Cli, GridsSizedFromAParameterAreRefusedAtTheirLine) {
+  const std::string dir = test::temp_dir("cli-grids");
+  const std::string head = R"(timestep 1e-5
+gravity 0 -9.81
+boundary box xlo -1 xhi 1 ylo 0 yhi 1
+source fill_region xlo -0.5 xhi 0.5 ylo 0.01 yhi 0.3 count 40 radii 0.01 seed 1
+)";
+  const std::pair<std::string, std::string> cases[] = {
+      {"probe base_pressure every 10 bin 1e-9", "raise 'bin'"},
+      {"broadphase cell_list cell_size 1e-8", "raise 'cell_size'"},
+      {"probe stress_field every 10 cell 1e-7", "raise 'cell'"},
+      {"probe base_pressure every 10 floor -7", "no fixed body with id -7"},  // any stage's error, located
+  };
+  for (const auto& [line, remedy] : cases) {
+    const std::string c = write_case(dir, head + line + "\nrun 20\n");
+    Result r = polydem("run " + c + " --out " + dir + "/out --quiet");
+    EXPECT_EQ(r.status, 1) << line << "\n" << r.output;
+    EXPECT_NE(r.output.find("c.case:5:1: error: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(remedy), std::string::npos) << r.output;
+    if (remedy.rfind("raise", 0) == 0) EXPECT_NE(r.output.find("GiB; this machine has"), std::string::npos) << r.output;
+    EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"failed\""), std::string::npos);
+  }
+}
+
 TEST(Cli, ASecondRunOnTheSameOutIsRefusedWithTheFirstsPid) {
   const std::string dir = test::temp_dir("cli-lock");
   const std::string c = write_case(dir, "timestep 1e-4\ngravity 0 -9.81\nsource particle x 0 y 1 radius 0.005\n"

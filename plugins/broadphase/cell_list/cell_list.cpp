@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
+#include "core/memory_estimate.hpp"
 #include "core/world.hpp"
 #include "sched/task_system.hpp"
 
@@ -37,9 +40,27 @@ void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs
   }
   const double inv = 1.0 / cell;
   auto coord = [&](double v) { return static_cast<std::int64_t>(std::floor(v * inv)); };
+  if (entry_budget_ == 0) {
+    const double have = physical_memory_bytes();
+    entry_budget_ = (have > 0 ? 0.5 * have : 1e12) / sizeof(Entry);
+  }
+  double entries = 0;  // counted before they are made, in doubles: a tiny cell must not overflow
   entries_.clear();
   for (std::uint32_t i = 0; i < b.size(); ++i) {
     const Box& box = boxes[i];
+    const double lo_x = std::floor(box.lo.x() * inv), hi_x = std::floor(box.hi.x() * inv);
+    const double lo_y = std::floor(box.lo.y() * inv), hi_y = std::floor(box.hi.y() * inv);
+    entries += (hi_x - lo_x + 1) * (hi_y - lo_y + 1);
+    constexpr double kKeyRange = 2147483647.0;  // key() packs each coordinate in 32 bits
+    if (!(entries <= entry_budget_) || !(std::max({-lo_x, hi_x, -lo_y, hi_y}) < kKeyRange)) {
+      std::ostringstream what;
+      what << "broadphase cell_list: cells of " << cell << " m: body " << i << "'s box alone spans "
+           << (hi_x - lo_x + 1) << " x " << (hi_y - lo_y + 1) << " of them";
+      if (!(entries <= entry_budget_))
+        refuse_oversized_grid(what.str() + ", and the bodies so far", entries * sizeof(Entry),
+                              "raise 'cell_size' (default: about a particle diameter)");
+      throw std::runtime_error(what.str() + ", and its corners lie beyond the +-2^31 cells a key holds: raise 'cell_size'");
+    }
     for (std::int64_t cx = coord(box.lo.x()); cx <= coord(box.hi.x()); ++cx)
       for (std::int64_t cy = coord(box.lo.y()); cy <= coord(box.hi.y()); ++cy) entries_.push_back({key(cx, cy), i});
   }

@@ -22,6 +22,7 @@ class CellList final : public Broadphase {
     std::uint32_t body;
   };
   std::optional<double> cell_size_;
+  double entry_budget_ = 0;  // the most entries half this machine's memory holds (0: not yet known)
   std::vector<Entry> entries_;
   std::vector<std::size_t> cell_starts_;
   std::vector<PairList> per_block_;

@@ -1,8 +1,10 @@
 #include "base_pressure.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
+#include "core/memory_estimate.hpp"
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
@@ -35,7 +37,13 @@ void BasePressure::lay_out_bins(const World& w, std::size_t floor) {
     if (n == 0) return;  // no particles yet: decide when there are
     bin = 2 * sum / static_cast<double>(n);
   }
-  bins_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((hi - lo) / bin)));
+  const double count = std::max(1.0, std::ceil((hi - lo) / bin));
+  std::ostringstream what;
+  what << count << " bins of " << bin << " m over the floor's " << hi - lo << " m, " << p_.window << " samples of them,";
+  // Each sample holds a load and a count per bin.
+  refuse_oversized_grid("probe base_pressure: " + what.str(), count * 2 * sizeof(double) * static_cast<double>(p_.window),
+                        "raise 'bin' (default: about two particle diameters)");
+  bins_ = static_cast<std::size_t>(count);
   lo_ = lo;
   bin_ = bin;
 }

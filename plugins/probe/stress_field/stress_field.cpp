@@ -1,7 +1,9 @@
 #include "stress_field.hpp"
 
 #include <cmath>
+#include <sstream>
 
+#include "core/memory_estimate.hpp"
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
@@ -31,6 +33,7 @@ void StressField::observe(const World& w) {
   s.mean_diameter = s.positions.empty() ? 0.0 : diameters / static_cast<double>(s.positions.size());
   samples_.push_back(std::move(s));
   while (samples_.size() > p_.window) samples_.pop_front();
+  if (!samples_.back().positions.empty()) grid();  // refuses at the first sample a grid that cannot fit
 }
 
 void StressField::save_state(StateWriter& out) const {
@@ -55,18 +58,37 @@ void StressField::load_state(StateReader& in, const World&) {
   }
 }
 
+StressField::Grid StressField::grid() const {
+  const Sample& last = samples_.back();
+  Grid g;
+  g.size = p_.cell.value_or(4 * last.mean_diameter);
+  Vec2 hi = last.positions[0];
+  g.lo = hi;
+  for (const Vec2& x : last.positions) {
+    g.lo = g.lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double columns = std::floor((hi.x() - g.lo.x()) / g.size) + 1, rows = std::floor((hi.y() - g.lo.y()) / g.size) + 1;
+  std::ostringstream what;
+  what << columns << " x " << rows << " cells of " << g.size << " m over the particles' " << hi.x() - g.lo.x() << " x "
+       << hi.y() - g.lo.y() << " m";
+  // Per cell: a summed tensor, a count and the cell written out.
+  refuse_oversized_grid("probe stress_field: " + what.str(),
+                        columns * rows * (sizeof(Eigen::Matrix2d) + sizeof(double) + sizeof(StressCell)),
+                        "raise 'cell' (default: four mean particle diameters)");
+  g.columns = static_cast<std::size_t>(columns);
+  g.rows = static_cast<std::size_t>(rows);
+  return g;
+}
+
 std::vector<StressCell> StressField::cells(std::size_t& columns) const {
   columns = 0;
   if (samples_.empty() || samples_.back().positions.empty()) return {};
-  const Sample& last = samples_.back();
-  const double size = p_.cell.value_or(4 * last.mean_diameter);
-  Vec2 lo = last.positions[0], hi = lo;
-  for (const Vec2& x : last.positions) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  columns = static_cast<std::size_t>(std::floor((hi.x() - lo.x()) / size)) + 1;
-  const std::size_t rows = static_cast<std::size_t>(std::floor((hi.y() - lo.y()) / size)) + 1;
+  const Grid g = grid();
+  const Vec2 lo = g.lo;
+  const double size = g.size;
+  columns = g.columns;
+  const std::size_t rows = g.rows;
   std::vector<Eigen::Matrix2d> sum(columns * rows, Eigen::Matrix2d::Zero());
   std::vector<double> count(columns * rows, 0.0);
   for (const Sample& s : samples_)

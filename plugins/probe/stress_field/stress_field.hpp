@@ -44,6 +44,13 @@ class StressField final : public Probe {
   void load_state(StateReader& in, const World& world) override;
 
  private:
+  // The grid of cells over the last sample's particles; throws if it could not fit in memory.
+  struct Grid {
+    Vec2 lo;
+    double size = 0;
+    std::size_t columns = 0, rows = 0;
+  };
+  Grid grid() const;
   StressFieldParameters p_;
   struct Sample {
     std::vector<Vec2> positions;
