@@ -117,6 +117,7 @@ int export_command(int argc, char** argv) {
   const std::string model_path = dir + "/model.json";
   try {
     CaseScript script = read_case_file(case_path, vars, registry);
+    for (const auto& w : script.warnings) std::cerr << "polydem export: warning: " << w << "\n";
     make_directories(dir);
     SerialTaskSystem tasks;
     Simulation sim(registry, tasks);

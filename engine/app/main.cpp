@@ -183,6 +183,7 @@ int run_command(int argc, char** argv) {
     return 1;
   }
   for (const auto& w : registry.take_warnings()) std::cerr << "polydem: warning: " << w << "\n";
+  for (const auto& w : script.warnings) std::cerr << "polydem: warning: " << w << "\n";
   if (script.not_runnable) {
     std::cerr << script.not_runnable->what() << "\n";
     return 1;

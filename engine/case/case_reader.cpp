@@ -1,7 +1,9 @@
 #include "case_reader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -50,10 +52,22 @@ class Reader {
       ++line_no_;
       line_text_ = raw;
       if (!raw.empty() && raw.back() == '\r') line_text_.pop_back();
+      // A byte-order mark, as some editors save UTF-8: not part of the first command's name.
+      if (line_no_ == 1 && line_text_.rfind("\xEF\xBB\xBF", 0) == 0) line_text_.erase(0, 3);
       read_line();
     }
     for (const auto& [k, v] : cli_)
       if (!script_.variables.count(k)) script_.variables[k] = v;
+    std::string declared;
+    for (const std::string& n : declared_) declared += (declared.empty() ? "" : ", ") + n;
+    for (const auto& [k, v] : cli_)
+      if (!used_.count(k) && !declared_.count(k))
+        script_.warnings.push_back("-var " + k + ": no line of " + name_ + " uses ${" + k + "}, so it changes nothing" +
+                                   (declared.empty() ? "" : "; the case's variables are " + declared));
+    if (script_.commands.empty()) script_.warnings.push_back(name_ + " has no commands: nothing to run");
+    else if (script_.total_steps() == 0 && std::none_of(script_.commands.begin(), script_.commands.end(),
+                                                        [](const Command& c) { return c.type == CommandType::Run; }))
+      script_.warnings.push_back(name_ + " has no 'run' line: no step will be taken");
     script_.not_runnable = polygons_without_a_polygon_law();
     return std::move(script_);
   }
@@ -79,8 +93,26 @@ class Reader {
       const std::size_t start = k;
       while (k < s.size() && !std::isspace(static_cast<unsigned char>(s[k])) && s[k] != '#') ++k;
       words.push_back({s.substr(start, k - start), static_cast<int>(start) + 1});
+      refuse_invisible_space(words.back());
     }
     return words;
+  }
+
+  // A space that looks like one but is not (pasted from a web page or a word processor) would
+  // make 'timestep' unknown with the word looking exactly right: name it instead.
+  void refuse_invisible_space(const Word& w) const {
+    static const std::pair<const char*, const char*> kSpaces[] = {
+        {"\xC2\xA0", "a no-break space (U+00A0)"},       {"\xE2\x80\xAF", "a narrow no-break space (U+202F)"},
+        {"\xE2\x80\x8B", "a zero-width space (U+200B)"}, {"\xE3\x80\x80", "an ideographic space (U+3000)"},
+        {"\xEF\xBB\xBF", "a byte-order mark (U+FEFF)"},  {"\xE2\x80\x82", "an en space (U+2002)"},
+        {"\xE2\x80\x83", "an em space (U+2003)"},        {"\xE2\x80\x89", "a thin space (U+2009)"}};
+    for (const auto& [bytes, name] : kSpaces) {
+      const std::size_t at = w.text.find(bytes);
+      if (at == std::string::npos) continue;
+      Word where{w.text, w.column + static_cast<int>(at)};
+      fail(&where, std::string("'") + w.text + "' holds " + name + " at column " + std::to_string(where.column) +
+                       ", which is not a space to the case reader: type a plain space");
+    }
   }
 
   // Replaces every ${name} in the word. Command-line values win over `variable` lines.
@@ -107,6 +139,7 @@ class Reader {
                                    : file != script_.variables.end() ? &file->second
                                                                      : nullptr;
         if (value) {
+          used_.insert(name);
           grow(value->size());
           out += *value;
         } else {
@@ -155,6 +188,7 @@ class Reader {
       if (!valid_variable_name(words[1].text))
         fail(&words[1], "'" + words[1].text + "' is not a variable name (letters, digits, _; not starting with a digit)");
       if (!cli_.count(words[1].text)) script_.variables[words[1].text] = words[2].text;
+      declared_.insert(words[1].text);
       return;
     }
     if (cmd == "timestep") {
@@ -356,6 +390,8 @@ class Reader {
   }
 
   std::string name_;
+  mutable std::set<std::string> used_;  // variables some line substitutes (substitute() is const)
+  std::set<std::string> declared_;      // names of `variable` lines
   double expected_particles_ = 0;
   std::map<std::string, int> files_;  // every observer's file -> the line that writes it
   std::optional<CaseLocation> polygon_source_;  // the first source that makes polygons

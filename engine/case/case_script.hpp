@@ -44,6 +44,9 @@ struct CaseScript {
   // run` (and --check) refuses it; `polydem export` may still write it for the peers, whose
   // discs stand in for the polygons.
   std::optional<CaseError> not_runnable;
+  // What is surely a typo but not an error (a -var no line uses, a case without a run): the
+  // program prints each as a warning.
+  std::vector<std::string> warnings;
   long long total_steps() const {
     long long n = 0;
     for (const auto& c : commands)

@@ -54,6 +54,40 @@ class CaseReader : public ::testing::Test {
 
 // --- errors ------------------------------------------------------------------------------------
 
+TEST_F(CaseReader, AByteOrderMarkIsNotPartOfTheFirstCommand) {
+  const CaseScript ok = read("\xEF\xBB\xBFtimestep 1e-5\nrun 1\n");
+  ASSERT_EQ(ok.commands.size(), 2u);
+  EXPECT_EQ(ok.commands[0].type, CommandType::Timestep);
+}
+
+TEST_F(CaseReader, ASpaceThatIsNotASpaceIsNamed) {
+  // Before, "unknown command 'timestep 1e-5'" with the word looking exactly right.
+  expect_error("gravity 0 -9.81\ntimestep\xC2\xA0" "1e-5\n", 2, 9, "timestep\xC2\xA0" "1e-5", {"no-break space (U+00A0)", "plain space"});
+  expect_error("timestep 1e-5 \xE2\x80\x8B\n", 1, 15, "\xE2\x80\x8B", {"zero-width space (U+200B)"});
+}
+
+TEST_F(CaseReader, AVarThatNoLineUsesIsWarned) {
+  const std::string text = "variable count 10\nvariable seed 1\ntimestep 1e-5\nsource fill_region xlo 0 xhi 1 ylo 0 "
+                           "yhi 1 count ${count} radii 0.01 seed ${seed}\nrun 1\n";
+  const CaseScript typo = read(text, {{"cuont", "150"}});
+  ASSERT_EQ(typo.warnings.size(), 1u);
+  EXPECT_TRUE(contains(typo.warnings[0], "-var cuont: no line of test.case uses ${cuont}")) << typo.warnings[0];
+  EXPECT_TRUE(contains(typo.warnings[0], "count, seed")) << typo.warnings[0];
+  EXPECT_TRUE(read(text, {{"count", "5"}, {"seed", "2"}}).warnings.empty());
+  // Declared but unused (a variable the case keeps for a twin file) is not a typo.
+  EXPECT_TRUE(read("variable half 1\ntimestep 1e-5\nrun 1\n", {{"half", "2"}}).warnings.empty());
+}
+
+TEST_F(CaseReader, ACaseWithNothingToRunIsWarned) {
+  const CaseScript empty = read("# only a comment\n");
+  ASSERT_EQ(empty.warnings.size(), 1u);
+  EXPECT_TRUE(contains(empty.warnings[0], "test.case has no commands")) << empty.warnings[0];
+  const CaseScript no_run = read("timestep 1e-5\n");
+  ASSERT_EQ(no_run.warnings.size(), 1u);
+  EXPECT_TRUE(contains(no_run.warnings[0], "has no 'run' line")) << no_run.warnings[0];
+  EXPECT_TRUE(read("timestep 1e-5\nrun 0\n").warnings.empty());
+}
+
 TEST_F(CaseReader, SortTakesEveryAndAStepCount) {
   const CaseScript ok = read("timestep 1e-5\nsort every 250\nrun 10\nsort every 0\n");
   ASSERT_EQ(ok.commands.size(), 4u);
