@@ -100,6 +100,10 @@ set_tests_properties(Validation.Elementary Validation.HeapDiscsTiny PROPERTIES
 # The dip study's statistics against synthetic ensembles of known truth (a few seconds).
 add_test(NAME Validation.ProfileStatistics
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_profiles.py)
+# The same comparison on real ensembles: 16 pours of 1000 heptagons against 16 more, and changed
+# by a dip, an excess and a wider footprint (the committed records; a few seconds).
+add_test(NAME Validation.ProfileComparison
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_profile_comparison.py)
 # The dip study's pipeline on a tiny ensemble (4 seeds of 200 heptagons for each construction):
 # runs, the skip of finished runs on a second call, the statistics and the report. The study
 # itself is `validation/run dip` (validation/README.md).
@@ -113,3 +117,6 @@ add_test(NAME Validation.DipWhereTiny
 set_tests_properties(Validation.DipTiny Validation.DipWhereTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
 add_subdirectory(fuzz)
+# docs/plugins.md's generated part is what `polydem plugins` prints (scripts/plugins_doc.py).
+add_test(NAME Docs.PluginsListIsGenerated
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/plugins_doc.py --check --polydem $<TARGET_FILE:polydem>)

@@ -24,6 +24,7 @@ import concurrent.futures
 import hashlib
 import json
 import math
+import os
 import pathlib
 import shutil
 import statistics
@@ -74,6 +75,24 @@ def run_key(source, variables):
     return {"case": CASES[source].name, "case_sha256": hashlib.sha256(text).hexdigest(), "variables": variables}
 
 
+# The binary a study's runs use: a copy taken when the study starts (study_binary), so that a
+# rebuild of build/polydem during a study of hours cannot reach its runs. On this kernel (6.18) a
+# running executable can be rewritten in place; a 1000-grain run whose binary was relinked
+# beneath it died with SIGSEGV as it finished (2026-12-22).
+_binary = None
+
+
+def study_binary(directory):
+    """Copies polydem_binary() into `directory` under a new inode and returns the copy's path."""
+    global _binary
+    directory.mkdir(parents=True, exist_ok=True)
+    copy, tmp = directory / "polydem", directory / f"polydem.{os.getpid()}.tmp"
+    shutil.copy2(polydem_binary(), tmp)
+    os.replace(tmp, copy)  # a run of an earlier study still holds the old inode
+    _binary = copy
+    return copy
+
+
 def run_one(source, variables, directory, record_path, threads):
     """Runs (or resumes, or skips) one seed of one construction; returns its record."""
     directory, record_path = pathlib.Path(directory), pathlib.Path(record_path)
@@ -91,7 +110,8 @@ def run_one(source, variables, directory, record_path, threads):
         shutil.rmtree(directory, ignore_errors=True)  # nothing of another run may be read as this one's
         directory.mkdir(parents=True)
         started.write_text(json.dumps(key))
-    argv = [polydem_binary(), "run", CASES[source], "--out", directory / "raw", "--threads", threads, "--quiet",
+    binary = _binary or polydem_binary()
+    argv = [binary, "run", CASES[source], "--out", directory / "raw", "--threads", threads, "--quiet",
             "--checkpoint-every", CHECKPOINT_EVERY] + (["--resume"] if resume else [])
     for k, v in variables.items():
         argv += ["-var", k, v]
@@ -101,7 +121,7 @@ def run_one(source, variables, directory, record_path, threads):
         raise RunFailed(f"{directory}: the run ended without settling (summary.json: status "
                         f"{summary.get('status')}, settled {summary.get('settled')}, "
                         f"t = {summary.get('time')} s)")
-    version = subprocess.run([str(polydem_binary()), "--version"], capture_output=True, text=True).stdout.strip()
+    version = subprocess.run([str(binary), "--version"], capture_output=True, text=True).stdout.strip()
     record = {**key, "polydem": version, "state_hash": summary["state_hash"], "steps": summary["steps"],
               "settled_time": summary.get("settled_time"), "threads": summary["threads"],
               "wall": wall, "resumed": resume, **measure(directory / "raw")}
@@ -135,9 +155,10 @@ def measure(run_dir):
             "strays": len(everyone) - len(particles)}
 
 
-def execute(tasks, processes, jobs, label="dip"):
+def execute(tasks, processes, jobs, runs_dir, label="dip"):
     """Runs tasks {key: (source, variables, run directory, record path)}, `jobs` at once with
-    `processes` threads each; returns {key: record, or {"error": message}}."""
+    `processes` threads each, with a copy of polydem in runs_dir/.bin; returns {key: record, or
+    {"error": message}}."""
     def one(key):
         source, variables, directory, record_path = tasks[key]
         record = run_one(source, variables, directory, record_path, processes)
@@ -145,6 +166,8 @@ def execute(tasks, processes, jobs, label="dip"):
               file=sys.stderr, flush=True)
         return record
 
+    if not runner.ANALYSE_ONLY and tasks:
+        study_binary(pathlib.Path(runs_dir) / ".bin")
     outcome = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         futures = {pool.submit(one, key): key for key in tasks}
@@ -210,7 +233,7 @@ def run(directory, codes, processes, jobs, seeds, particles, sources=("point", "
                                         directory / source / f"seed{seed}",
                                         directory.parent / "measured" / f"{source}_seed{seed}.json")
              for seed in range(1, seeds + 1) for source in sources}
-    outcome = execute(tasks, processes, jobs)
+    outcome = execute(tasks, processes, jobs, directory)
     results, runs, measured = [], [], {s: [] for s in sources}
     for seed in range(1, seeds + 1):
         for source in sources:

@@ -60,7 +60,7 @@ def run(directory, codes, processes, jobs, seeds, particles, choices=None):
             tasks[(name, f"seed {seed}")] = (SOURCE, dip.study_variables(particles, seed, changes),
                                              directory / slug(name) / SOURCE / f"seed{seed}",
                                              directory.parent / "measured" / slug(name) / f"{SOURCE}_seed{seed}.json")
-    outcome = dip.execute(tasks, processes, jobs, label="dip_where")
+    outcome = dip.execute(tasks, processes, jobs, directory, label="dip_where")
     results, runs, measured, stats = [], [], {}, {}
     for name, _ in chosen:
         measured[name] = []

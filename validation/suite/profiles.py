@@ -22,11 +22,20 @@ itself) lies above 0. On the same synthetic flat tops it gave 0-3 false dips in 
 a true dip of 0.2 in 99-100 of 100 (8 seeds, 8% noise; 56-82 with 15%).
 
 Two ensembles. A and B (their seeds independent) differ when any of three permutation tests
-rejects at level ALPHA / 3 (Bonferroni): the folded profiles (T = sum over bins with |u| <= 0.9
-of (mean_A - mean_B)^2 / (se_A^2 + se_B^2)), the half-width R and the height H (T = the squared
-difference of the means over the sum of their squared standard errors). Each p-value is the
-share of relabellings of the pooled seeds with a T at least the observed. A scaled profile cannot
-see a change of width, which is why R and H are tested beside it.
+rejects at level ALPHA / 3 (Bonferroni): the folded profiles, the half-width R and the height H.
+The profiles are compared by the load in three bands, |u| < 0.25, 0.25-0.55 and 0.55-0.95 (the
+folded bins 0-2, 3-5 and 6-9: COMPARED_BANDS), with T = sum over the bands of
+(mean_A - mean_B)^2 / (se_A^2 + se_B^2); R and H by the same T of one number. Each p-value is
+the share of relabellings of the pooled seeds with a T at least the observed. A scaled profile
+cannot see a change of width, which is why R and H are tested beside it.
+Why bands and not the 0.1 R bins: a bin of a 1000-grain heap holds a few floor contacts, and its
+seed-to-seed scatter (9-24%) buries a 20% central dip in ten bins' noise. On the committed
+records of 1000 heptagons (validation/results/dip_n1000), 16 pours against 16 rains with a 20%
+dip added to the rains gave p = 0.02 over the ten bins and 0.0005 over the bands; the bands were
+chosen after that (the dip's width, 0.3 R, spans the first). test_profile_comparison.py then
+checks them on two ensembles of one case (16 pours against 16 more): the bands reject a 20% dip
+and a 30% excess (p = 0.0002 and 0.0015, against 0.0033), the ten bins reject neither. With 8
+seeds against 8 the bands still miss the 20% dip (p = 0.07): at 1000 grains that takes 16 a side.
 """
 import math
 
@@ -34,7 +43,7 @@ import numpy as np
 
 BIN_U = 0.1  # bin width in u = x / R: the smoothing, a tenth of the half-width
 U_MAX = 1.5  # the folded profile covers 0 <= |u| <= U_MAX
-COMPARED_U = 0.9  # the comparison's bins: |u| <= this
+COMPARED_BANDS = ((0, 1, 2), (3, 4, 5), (6, 7, 8, 9))  # folded bins of the comparison's bands
 ALPHA = 0.01
 BOOTSTRAP = 4000
 PERMUTATIONS = 4000
@@ -115,12 +124,20 @@ def dip_with_interval(profiles, rng=None, draws=BOOTSTRAP, level=0.90):
             "low_x": float(low_x), "high_x": float(high_x), "verdict": "dip" if low_x > 0 else "no dip"}
 
 
-def _profile_t(a, b, bins):
-    ma, sa = ensemble(a)
-    mb, sb = ensemble(b)
-    var = sa[bins] ** 2 + sb[bins] ** 2
+def band_loads(profiles_, bands=COMPARED_BANDS):
+    """Each folded profile's share of the load in each band (seeds x bands): bin 0 spans the
+    centre once, every other folded bin both sides."""
+    a = np.asarray(profiles_, dtype=float)
+    sides = np.where(np.arange(a.shape[1]) == 0, 1.0, 2.0)
+    return np.stack([(a[:, list(band)] * sides[list(band)]).sum(axis=1) * BIN_U for band in bands], axis=1)
+
+
+def _profile_t(a, b):
+    ma, sa = ensemble(band_loads(a))
+    mb, sb = ensemble(band_loads(b))
+    var = sa ** 2 + sb ** 2
     var = np.where(var > 0, var, np.inf)
-    return float(np.sum((ma[bins] - mb[bins]) ** 2 / var))
+    return float(np.sum((ma - mb) ** 2 / var))
 
 
 def _scalar_t(a, b):
@@ -143,10 +160,8 @@ def compare(a, b, rng=None, draws=PERMUTATIONS, alpha=ALPHA):
     """a, b: lists of runs, each {"profile": folded profile, "half_width": R, "height": H}.
     Returns the three tests' statistics and p-values, and whether the ensembles differ."""
     rng = rng or np.random.default_rng(54321)
-    bins = folded_bins() <= COMPARED_U + 1e-9
     tests = {
-        "profile": _permutation_p([r["profile"] for r in a], [r["profile"] for r in b],
-                                  lambda x, y: _profile_t(x, y, bins), rng, draws),
+        "profile": _permutation_p([r["profile"] for r in a], [r["profile"] for r in b], _profile_t, rng, draws),
         "half_width": _permutation_p([r["half_width"] for r in a], [r["half_width"] for r in b],
                                      _scalar_t, rng, draws),
         "height": _permutation_p([r["height"] for r in a], [r["height"] for r in b], _scalar_t, rng, draws),
