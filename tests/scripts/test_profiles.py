@@ -107,6 +107,20 @@ class Compare(unittest.TestCase):
         b = runs(noisy(triangle(excess=0.3), 8, self.rng), self.rng)
         self.assertTrue(profiles.compare(self.a, b)["profile"]["rejects"])
 
+    def test_the_smallest_p_of_few_seeds(self):
+        # Two ensembles of 5 that could not be more apart: their p is the smallest the permutation
+        # can give, 2 / C(10, 5) = 0.0079, above 0.01 / 3: 5 seeds a side can never reject.
+        a = runs([triangle()] * 5, self.rng, spread=0.0)
+        b = [{**r, "profile": triangle(excess=0.5), "half_width": 1.5, "height": 0.7} for r in a]
+        for r, k in zip(a + b, range(10)):
+            r["half_width"] += 1e-3 * k  # no ties, so T is largest for the true labelling only
+            r["height"] += 1e-3 * k
+        c = profiles.compare(a, b)
+        self.assertAlmostEqual(profiles.smallest_p(5, 5), 2 / 252)
+        self.assertLess(abs(c["half_width"]["p"] - profiles.smallest_p(5, 5)), 0.003, c)
+        self.assertFalse(c["differ"])
+        self.assertLess(profiles.smallest_p(8, 8), profiles.ALPHA / 3)
+
     def test_rejects_a_ten_percent_wider_heap(self):
         b = runs(noisy(triangle(), 8, self.rng), self.rng, half_width=1.1)
         c = profiles.compare(self.a, b)

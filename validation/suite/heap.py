@@ -1,11 +1,16 @@
 """Suites heap_discs and heap_polygons: a heap poured from a point source in every code.
 
 heap_discs: the same polydisperse disc heap in every code (one export per seed). Per run: the
-floor contacts binned into p(x) exactly as polydem's base_pressure probe bins them (floor.py),
-smoothed over 3 bins, normalised by its maximum, against (x - centre)/R; the heap's height H,
-half-width R and angle of repose from the final particles. Per code: mean and spread over the
-seeds. A code passes a metric when its seed mean lies inside the envelope of the other peers'
-(mean +- one standard deviation over seeds); polydem is judged against all three peers.
+floor contacts as the dip study takes them (profiles.py): centred on the load centre, scaled by
+the half-width R, in bins of 0.1 R, folded, normalised by the total load; the heap's height H,
+half-width R and angle of repose from the final particles. polydem's ensemble is compared with
+each peer's by profiles.compare: the profile's load in three bands, R and H, each by permutation
+over the seeds at 0.01 / 3; polydem agrees with a peer when none of the three rejects. A
+comparison that cannot reject with the seeds given (5 against 5 cannot reach p < 0.0033) is
+reported, not judged; 8 seeds a code can. The peers are compared with each other the same way,
+reported (their differences are documented in validation/README.md). The angle is reported as a
+mean with its standard error. The plot and profiles.csv keep the 3-bin smoothed p / max p
+against x / R, for the eye.
 
 heap_polygons: polydem's heptagon heap (overlap-area law) against the peers running its export
 as discs of equal area with the hooke law of heap_discs. The differences are the finding: the
@@ -15,6 +20,7 @@ import math
 import re
 import statistics
 
+from . import profiles
 from .common import VALIDATION, read_csv, write_csv
 from .floor import bin_floor_contacts, heap_shape, resample, smooth
 from .runner import run_everywhere
@@ -53,7 +59,8 @@ def measure(run_dir, model):
     ps = smooth(p, 1)
     peak = max(ps)
     u = [(xk - shape["centre"]) / shape["half_width"] for xk in x]
-    return {"x": x, "p": p, "profile": resample(u, [v / peak for v in ps], GRID), "shape": shape,
+    folded = profiles.folded_profile(floor, profiles.load_centre(floor), shape["half_width"]).tolist()
+    return {"x": x, "p": p, "profile": resample(u, [v / peak for v in ps], GRID), "folded": folded, "shape": shape,
             "floor_force": sum(fn for _, fn in floor), "weight": weight, "remaining": len(particles),
             "agitation": agitation(final, g), "rolling": rolling(final)}
 
@@ -78,20 +85,6 @@ def rolling(final, speed=0.01):
     return sum(math.hypot(r["vx"], r["vy"]) > speed for r in final)
 
 
-def envelope(values):
-    """[min(mean - std), max(mean + std)] over codes, from {code: [per-seed values]}."""
-    lows, highs = [], []
-    for v in values.values():
-        v = [a for a in v if a is not None and not math.isnan(a)]
-        if not v:
-            continue
-        m = statistics.mean(v)
-        s = statistics.stdev(v) if len(v) > 1 else 0.0
-        lows.append(m - s)
-        highs.append(m + s)
-    return (min(lows), max(highs)) if lows else (float("nan"), float("nan"))
-
-
 def judge(rows, judged):
     """Agreement needs an ensemble: below 3 seeds of 1000 particles the spread over seeds is not
     known well enough to judge, so the rows are reported (pass = the run worked), not judged."""
@@ -102,36 +95,31 @@ def judge(rows, judged):
 
 
 def compare(per_code, codes, case):
-    """Result rows: each code's seed means against the other peers' envelope."""
+    """Result rows: polydem's ensemble against each peer's (judged where the seeds can reject),
+    the peers against each other (reported), and each code's angle of repose (reported)."""
     results = []
-    peers = [c for c in codes if c != "polydem"]
-    for code in codes:
-        others = [c for c in peers if c != code]
-        if not others or code not in per_code:
-            continue
-        for metric in ("height", "half_width", "angle_deg"):
-            mine = [m["shape"][metric] for m in per_code[code]]
-            lo, hi = envelope({c: [m["shape"][metric] for m in per_code[c]] for c in others if c in per_code})
-            value = statistics.mean(mine)
-            results.append({"case": case, "code": code, "metric": metric + "_mean", "value": value,
-                            "reference": (lo + hi) / 2, "tolerance": (hi - lo) / 2,
-                            "spread": statistics.stdev(mine) if len(mine) > 1 else 0.0,
-                            "pass": bool(lo <= value <= hi), "against": others})
-        # The profile: the share of grid points inside |x/R| <= 0.9 where this code's mean lies
-        # inside the others' envelope; at least 90% to pass.
-        inside = total = 0
-        for k, u in enumerate(GRID):
-            if abs(u) > 0.9:
+    ensembles = {code: [{"profile": m["folded"], "half_width": m["shape"]["half_width"],
+                         "height": m["shape"]["height"]} for m in runs] for code, runs in per_code.items()}
+    present = [c for c in codes if c in ensembles]
+    for k, a in enumerate(present):
+        for b in present[k + 1:]:
+            if len(ensembles[a]) < 2 or len(ensembles[b]) < 2:
                 continue
-            mine = [m["profile"][k] for m in per_code[code] if m["profile"][k] is not None]
-            lo, hi = envelope({c: [m["profile"][k] for m in per_code[c]] for c in others if c in per_code})
-            if not mine or math.isnan(lo):
-                continue
-            total += 1
-            inside += lo <= statistics.mean(mine) <= hi
-        share = inside / total if total else 0.0
-        results.append({"case": case, "code": code, "metric": "profile_share_inside", "value": share,
-                        "reference": 1.0, "tolerance": 0.1, "pass": bool(share >= 0.9), "against": others})
+            c = profiles.compare(ensembles[a], ensembles[b])
+            can_reject = profiles.smallest_p(len(ensembles[a]), len(ensembles[b])) < c["alpha"] / 3
+            for test in ("profile", "half_width", "height"):
+                row = {"case": case, "code": a, "metric": f"same_as_{b}_{test}_p", "value": c[test]["p"],
+                       "reference": None, "tolerance": c["alpha"] / 3, "pass": not c[test]["rejects"],
+                       "against": [b]}
+                if a != "polydem" or not can_reject:
+                    row.update({"pass": True, "reported": True, "judged_pass": not c[test]["rejects"]})
+                results.append(row)
+    for code in present:
+        v = [m["shape"]["angle_deg"] for m in per_code[code]]
+        results.append({"case": case, "code": code, "metric": "angle_deg_mean", "value": statistics.mean(v),
+                        "reference": None, "tolerance": None,
+                        "standard_error": statistics.stdev(v) / math.sqrt(len(v)) if len(v) > 1 else None,
+                        "pass": True, "reported": True})
     return results
 
 

@@ -156,6 +156,13 @@ def _permutation_p(a, b, statistic, rng, draws):
     return observed, hits / (draws + 1)
 
 
+def smallest_p(n_a, n_b):
+    """The smallest p-value the permutation tests can give for ensembles of n_a and n_b seeds: one
+    labelling in all (two when n_a = n_b, as T is symmetric). When it is above the level, the
+    comparison cannot reject anything and says nothing by accepting."""
+    return (2 if n_a == n_b else 1) / math.comb(n_a + n_b, n_a)
+
+
 def compare(a, b, rng=None, draws=PERMUTATIONS, alpha=ALPHA):
     """a, b: lists of runs, each {"profile": folded profile, "half_width": R, "height": H}.
     Returns the three tests' statistics and p-values, and whether the ensembles differ."""
