@@ -130,6 +130,7 @@ end `write_dump` of the state and of the floor contacts.  read_results writes ou
 from __future__ import annotations
 
 import csv
+import json
 import math
 import os
 import pathlib
@@ -263,7 +264,7 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     # the floor normal is needed by read_results to project the contact force
     meta = {"floor_normal": floor_fix[1]["normal"] if floor_fix else None,
             "steps": steps, "radius": {int(p["id"]): p["radius"] for p in parts}}
-    (directory / _DUMP / "meta.txt").write_text(repr(meta))
+    (directory / _DUMP / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
 
     return _argv(processes)
 
@@ -470,7 +471,7 @@ def _write_body_deck(model: dict, directory: pathlib.Path, processes: int) -> li
             "steps": steps, "radius": {int(p["id"]): p["radius"] for p in parts},
             "inertia": {int(p["id"]): p["inertia"] for p in parts},
             "wall_kn": kw, "wall_cn": cw, "pair_cn": cn, "pair_ct": ct}
-    (dd / "meta.txt").write_text(repr(meta))
+    (dd / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
     return _argv(processes)
 
 
@@ -492,11 +493,13 @@ def _read_dump(path: pathlib.Path):
 
 
 def read_results(directory: pathlib.Path) -> None:
-    import ast
     directory = pathlib.Path(directory)
     dd, out = directory / _DUMP, directory / "out"
     out.mkdir(parents=True, exist_ok=True)
-    meta = ast.literal_eval((dd / "meta.txt").read_text())
+    meta = json.loads((dd / "meta.json").read_text())
+    for key in ("radius", "inertia"):  # JSON's keys are strings; the particle ids are ints
+        if key in meta:
+            meta[key] = {int(k): v for k, v in meta[key].items()}
     body = meta.get("kind") == "body"
 
     def state(cols, r):
