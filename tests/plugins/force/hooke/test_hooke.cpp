@@ -168,36 +168,30 @@ TEST(Hooke, EnergyIsConservedWithoutDampingOrFriction) {
   EXPECT_LT(fine, coarse / 2.5) << "coarse " << coarse << " fine " << fine;
 }
 
-TEST(Hooke, SlidingDiscStartsRollingAtTheAnalyticTimeAndSpeed) {
-  // A disc (I = m r^2 / 2) launched at v0 without spin slides with deceleration mu g while
-  // friction spins it up at 2 mu g / r; it rolls from t = v0 / (3 mu g) at 2 v0 / 3.
-  const double mu = 0.3, g = 9.81, v0 = 1.0, r = 0.01, kn = 1e7;
-  auto run = setup("hooke kn 1e7 restitution 0.5 friction 0.3", 1e-6,
-                   "gravity 0 -9.81\nboundary box xlo -1 xhi 2 ylo 0 yhi 1 side_walls no");
+// A disc (I = m r^2 / 2) launched at v0 without spin on the floor, under `law`: it slides with
+// deceleration mu g while friction spins it up at 2 mu g / r, and rolls from t = v0 / (3 mu g)
+// at 2 v0 / 3. Checks both at t = 0.05 s (sliding) and t = 0.2 s (rolling since 0.113 s).
+void expect_slide_then_roll(const std::string& law, double mu) {
+  const double g = 9.81, v0 = 1.0, r = 0.01, kn = 1e7;
+  auto run = setup(law, 1e-6, "gravity 0 -9.81\nboundary box xlo -1 xhi 2 ylo 0 yhi 1 side_walls no");
   World& w = run->world();
   const double m = 2500 * M_PI * r * r;
   const std::size_t i = add_disc(w, r, Vec2(0, r - m * g / kn), Vec2(v0, 0));  // resting overlap
-  run->sim->run(50000, 50000, nullptr);  // t = 0.05 s, still sliding
-  EXPECT_NEAR(w.bodies.velocity[i].x(), v0 - mu * g * 0.05, 1e-3);
-  EXPECT_NEAR(w.bodies.omega[i] * -r, 2 * mu * g * 0.05, 1e-3);  // rolling to +x spins clockwise
-  run->sim->run(150000, 150000, nullptr);  // t = 0.2 s, rolling since 0.113 s
-  EXPECT_NEAR(w.bodies.velocity[i].x(), 2 * v0 / 3, 1e-3 * 2 * v0 / 3);
-  EXPECT_NEAR(-w.bodies.omega[i] * r, w.bodies.velocity[i].x(), 1e-3);
+  run->sim->run(50000, 50000, nullptr);
+  EXPECT_NEAR(w.bodies.velocity[i].x(), v0 - mu * g * 0.05, 1e-3) << law;
+  EXPECT_NEAR(w.bodies.omega[i] * -r, 2 * mu * g * 0.05, 1e-3) << law;  // rolling to +x spins clockwise
+  run->sim->run(150000, 150000, nullptr);
+  EXPECT_NEAR(w.bodies.velocity[i].x(), 2 * v0 / 3, 1e-3 * 2 * v0 / 3) << law;
+  EXPECT_NEAR(-w.bodies.omega[i] * r, w.bodies.velocity[i].x(), 1e-3) << law;
+}
+
+TEST(Hooke, SlidingDiscStartsRollingAtTheAnalyticTimeAndSpeed) {
+  expect_slide_then_roll("hooke kn 1e7 restitution 0.5 friction 0.3", 0.3);
 }
 
 TEST(Hooke, SlidingDiscRollsWithTheFloorsWallFriction) {
-  // The same analytic slide as above with mu = wall_friction = 0.3 on the floor, and the grains'
-  // friction 0.9 unused (the only contact is with the floor): rolling from v0 / (3 mu g) at 2 v0 / 3.
-  const double mu = 0.3, g = 9.81, v0 = 1.0, r = 0.01, kn = 1e7;
-  auto run = setup("hooke kn 1e7 restitution 0.5 friction 0.9 wall_friction 0.3", 1e-6,
-                   "gravity 0 -9.81\nboundary box xlo -1 xhi 2 ylo 0 yhi 1 side_walls no");
-  World& w = run->world();
-  const double m = 2500 * M_PI * r * r;
-  const std::size_t i = add_disc(w, r, Vec2(0, r - m * g / kn), Vec2(v0, 0));
-  run->sim->run(50000, 50000, nullptr);  // t = 0.05 s, still sliding
-  EXPECT_NEAR(w.bodies.velocity[i].x(), v0 - mu * g * 0.05, 1e-3);
-  run->sim->run(150000, 150000, nullptr);  // t = 0.2 s, rolling since 0.113 s
-  EXPECT_NEAR(w.bodies.velocity[i].x(), 2 * v0 / 3, 1e-3 * 2 * v0 / 3);
+  // The floor's mu is wall_friction; the grains' friction 0.9 has no contact to act in.
+  expect_slide_then_roll("hooke kn 1e7 restitution 0.5 friction 0.9 wall_friction 0.3", 0.3);
 }
 
 TEST(Hooke, NoForceWithoutOverlapAndNeverAttractive) {
