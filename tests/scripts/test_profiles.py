@@ -84,6 +84,15 @@ class Dip(unittest.TestCase):
         self.assertLessEqual(false_dips, 6)
         self.assertGreater(plain_false_dips, 12)  # why the verdict is not the plain D's
 
+    def test_the_smallest_dip_the_verdict_finds(self):
+        # A flat top with 8% noise per bin: a dip of 0.2 is found in 99 of 100 such ensembles
+        # (above), so the scan stops at 0.2 or below, and not at the first step.
+        rng = np.random.default_rng(3)
+        found = profiles.smallest_found_dip(noisy(triangle(plateau=0.5), 8, rng))
+        self.assertGreaterEqual(found, 0.1)
+        self.assertLessEqual(found, 0.2)
+        self.assertAlmostEqual(profiles.dip(profiles.with_central_dip(triangle(plateau=0.5), 0.3)), 0.3)
+
     def test_one_seed_gives_no_interval(self):
         d = profiles.dip_with_interval([triangle()])
         self.assertEqual(d["verdict"], "too few seeds")

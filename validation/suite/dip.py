@@ -277,8 +277,9 @@ def findings(measured, stats):
     lines = ["### dip: the mean folded profile's dip D = 1 - p(0)/max p, with its bootstrap 90% interval over seeds",
              "", f"Profiles centred on each heap's load centre, scaled by its half-width R, binned in bins of "
              f"{profiles.BIN_U} R (the smoothing), folded about the centre, normalised by the total load.", "",
-             "| construction | seeds | D | 90% interval | D cross-fitted | 90% interval | verdict | height H (m) | "
-             "half-width R (m) | angle (deg) | floor / weight |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| construction | seeds | D | 90% interval | D cross-fitted | 90% interval | verdict | finds a dip of | "
+             "height H (m) | half-width R (m) | angle (deg) | floor / weight |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for source, ms in measured.items():
         if not ms:
             continue
@@ -287,12 +288,15 @@ def findings(measured, stats):
         def ms_(key):
             v = [m[key] for m in ms]
             return f"{statistics.mean(v):.4g} +- {standard_error(v):.2g}"
+        found = profiles.smallest_found_dip([m["profile"] for m in ms]) if len(ms) >= 4 else float("nan")
         lines.append(f"| {source} | {len(ms)} | {d['D']:.3f} | [{d['low']:.3f}, {d['high']:.3f}] | {d['D_x']:.3f} | "
-                     f"[{d['low_x']:.3f}, {d['high_x']:.3f}] | {d['verdict']} | "
+                     f"[{d['low_x']:.3f}, {d['high_x']:.3f}] | {d['verdict']} | {found:.2f} | "
                      f"{ms_('height')} | {ms_('half_width')} | {ms_('angle_deg')} | {ms_('floor_over_weight')} |")
     lines += ["", "(+- : standard error over seeds. The verdict is the cross-fitted dip's: its interval above 0. "
               "The plain D's maximum is chosen on the same noisy bins, so its interval is reported, not judged: "
-              "validation/suite/profiles.py says why.)"]
+              "validation/suite/profiles.py says why. \"Finds a dip of\": the verdict's power on these seeds, the "
+              "smallest central dip (1 - |u|/0.3 deep at the centre, in steps of 0.05) that, added to every seed's "
+              "profile, it calls a dip; a dip smaller than that would go unseen.)"]
     return "\n".join(lines)
 
 

@@ -97,23 +97,25 @@ def table(measured, stats, against_base, particles):
              "D = 1 - p(0)/max p of the mean folded profile (bins of "
              f"{profiles.BIN_U} R); the verdict is the cross-fitted D's 90% interval above 0. \"vs base\": "
              "which of the profile (P), half-width (R) and height (H) differ from the base ensemble's "
-             "(permutation tests at 0.01 / 3).", "",
-             "| choice | changes | seeds | D [90%] | D cross-fitted [90%] | verdict | H (m) | R (m) | angle (deg) | vs base |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "(permutation tests at 0.01 / 3). \"Finds a dip of\": the smallest central dip the verdict would call one "
+             "on these seeds (the dip suite's report says how it is added); smaller ones go unseen.", "",
+             "| choice | changes | seeds | D [90%] | D cross-fitted [90%] | verdict | finds a dip of | H (m) | R (m) | angle (deg) | vs base |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, changes in CHOICES:
         ms = measured.get(name, [])
         if not ms:
-            lines.append(f"| {name} | {_changes(changes)} | 0 | not yet run | | | | | | |")
+            lines.append(f"| {name} | {_changes(changes)} | 0 | not yet run | | | | | | | |")
             continue
         d = stats[name]
         c = against_base.get(name)
         differ = "-" if c is None else (", ".join(k for k, t in (("P", "profile"), ("R", "half_width"), ("H", "height"))
                                                   if c[t]["rejects"]) or "same")
+        found = profiles.smallest_found_dip([m["profile"] for m in ms]) if len(ms) >= 4 else float("nan")
         lines.append(f"| {name} | {_changes(changes)} | {len(ms)} | {d['D']:.3f} [{d['low']:.2f}, {d['high']:.2f}] | "
-                     f"{d['D_x']:.3f} [{d['low_x']:.2f}, {d['high_x']:.2f}] | {d['verdict']} | "
+                     f"{d['D_x']:.3f} [{d['low_x']:.2f}, {d['high_x']:.2f}] | {d['verdict']} | {found:.2f} | "
                      f"{_mean_se(ms, 'height')} | {_mean_se(ms, 'half_width')} | {_mean_se(ms, 'angle_deg')} | {differ} |")
     for name, changes, reason in NOT_RUN:
-        lines.append(f"| {name} | {_changes(changes)} | 0 | not run: {reason} | | | | | | |")
+        lines.append(f"| {name} | {_changes(changes)} | 0 | not run: {reason} | | | | | | | |")
     lines += ["", "(+- : standard error over seeds.)"]
     return "\n".join(lines)
 

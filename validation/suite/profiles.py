@@ -132,6 +132,24 @@ def band_loads(profiles_, bands=COMPARED_BANDS):
     return np.stack([(a[:, list(band)] * sides[list(band)]).sum(axis=1) * BIN_U for band in bands], axis=1)
 
 
+def with_central_dip(profile, dip, width=0.3):
+    """The folded profile times 1 - dip b(u), b = max(0, 1 - |u| / width), rescaled so that the
+    load within the folded range is what it was: a dip of that depth added at the centre."""
+    p = np.asarray(profile, dtype=float)
+    q = p * (1 - dip * np.clip(1 - folded_bins() / width, 0, None))
+    return q * (p[0] + 2 * p[1:].sum()) / (q[0] + 2 * q[1:].sum())
+
+
+def smallest_found_dip(profiles_, steps=np.arange(0.05, 0.51, 0.05), draws=1000):
+    """The power of the verdict on these seeds: the smallest dip (with_central_dip, in steps of
+    0.05) that, added to every seed's profile, the verdict calls a dip; nan if none up to 0.5."""
+    for d in steps:
+        rng = np.random.default_rng(2468)
+        if dip_with_interval([with_central_dip(p, d) for p in profiles_], rng=rng, draws=draws)["verdict"] == "dip":
+            return float(round(d, 2))
+    return float("nan")
+
+
 def _profile_t(a, b):
     ma, sa = ensemble(band_loads(a))
     mb, sb = ensemble(band_loads(b))
