@@ -283,7 +283,11 @@ int run_command(int argc, char** argv) {
   }
   if (status == 0 && !o.quiet)
     std::cerr << "polydem: done: " << sim.world().bodies.mobile_count() << " particles, " << sim.steps_run()
-              << " steps in " << std::setprecision(3) << wall << " s; state hash "
+              << " steps"
+              << (o.resume ? " (" + std::to_string(sim.world().step - resume_from.step) + " of them after resuming at step " +
+                                 std::to_string(resume_from.step) + ")"
+                           : std::string())
+              << " in " << std::setprecision(3) << wall << " s; state hash "
               << hash_text(state_hash(sim.world().bodies)) << "\n";
   return status;
 }

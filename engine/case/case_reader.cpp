@@ -133,6 +133,8 @@ class Reader {
         const std::size_t close = w.text.find('}', k + 2);
         if (close == std::string::npos) fail(&w, "unclosed '${' in '" + w.text + "'; write ${name}");
         const std::string name = w.text.substr(k + 2, close - k - 2);
+        if (name.find_first_of("${") != std::string::npos)
+          fail(&w, "'" + w.text + "': a variable's name cannot hold '$' or '{' (variables do not nest); write ${name}");
         auto cli = cli_.find(name);
         auto file = script_.variables.find(name);
         const std::string* value = cli != cli_.end()                   ? &cli->second

@@ -82,7 +82,9 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
   const long long steps = sim.steps_run();
   std::size_t touching = 0;
   for (const Contact& c : w.contacts.records()) touching += c.touching;
-  const double rate = facts.wall_seconds > 0 ? static_cast<double>(particles) * steps / facts.wall_seconds : 0.0;
+  // After --resume the wall clock is this call's: so is the rate's step count.
+  const long long now = facts.resumed_from_step >= 0 ? w.step - facts.resumed_from_step : steps;
+  const double rate = facts.wall_seconds > 0 ? static_cast<double>(particles) * now / facts.wall_seconds : 0.0;
   write_file_atomically(path, [&](std::ostream& out) {
     out << "{\n";
     out << "  \"status\": " << json_string(run_status(sim, facts)) << ",\n";
@@ -105,7 +107,8 @@ void write_summary_json(const std::string& path, const Simulation& sim, const Ca
     out << "  \"contacts\": " << touching << ",\n";
     out << "  \"candidate_pairs\": " << w.contacts.size() << ",\n";
     out << "  \"removed_particles\": " << w.removed_particles << ",\n";
-    if (facts.resumed_from_step >= 0) out << "  \"resumed_from_step\": " << facts.resumed_from_step << ",\n";
+    if (facts.resumed_from_step >= 0)
+      out << "  \"resumed_from_step\": " << facts.resumed_from_step << ",\n  \"steps_since_resume\": " << now << ",\n";
     out << "  \"interrupted\": " << (sim.interrupted() ? "true" : "false") << ",\n";
     if (sim.settle_requested()) {
       out << "  \"settled\": " << (sim.settled_time() ? "true" : "false") << ",\n";

@@ -201,6 +201,20 @@ TEST(ResumeCli, SigtermWritesACheckpointAndTheCommandThatResumes) {
   const Result r = shell(command);
   ASSERT_EQ(r.status, 0) << command << "\n" << r.output;
   expect_same_run(reference, run);
+  // The resumed call's tally: the steps it ran, and its rate from them (not from every step).
+  const std::string summary = slurp(run.out + "/summary.json");
+  auto number = [&](const std::string& key) {
+    const std::size_t k = summary.find("\"" + key + "\": ");
+    EXPECT_NE(k, std::string::npos) << key << " in " << summary;
+    return k == std::string::npos ? 0.0 : std::stod(summary.substr(k + key.size() + 4));
+  };
+  const double steps = number("steps"), resumed = number("resumed_from_step"), since = number("steps_since_resume");
+  EXPECT_GT(resumed, 0);
+  EXPECT_EQ(since, steps - resumed);
+  EXPECT_NEAR(number("particle_steps_per_second"), number("particles") * since / number("wall_seconds"),
+              1e-6 * number("particle_steps_per_second"));
+  if (r.output.find("polydem: done: ") != std::string::npos)
+    EXPECT_NE(r.output.find(" of them after resuming at step "), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -66,6 +66,11 @@ TEST_F(CaseReader, ASpaceThatIsNotASpaceIsNamed) {
   expect_error("timestep 1e-5 \xE2\x80\x8B\n", 1, 15, "\xE2\x80\x8B", {"zero-width space (U+200B)"});
 }
 
+TEST_F(CaseReader, ANestedVariableIsNamedAsSuch) {
+  // Before: "undefined variable '${n'; ... (define it with 'variable ${n VALUE' ...)".
+  expect_error("variable n 3\ntimestep ${${n}}\n", 2, 10, "${${n}}", {"variables do not nest"});
+}
+
 TEST_F(CaseReader, AVarThatNoLineUsesIsWarned) {
   const std::string text = "variable count 10\nvariable seed 1\ntimestep 1e-5\nsource fill_region xlo 0 xhi 1 ylo 0 "
                            "yhi 1 count ${count} radii 0.01 seed ${seed}\nrun 1\n";
