@@ -217,5 +217,28 @@ TEST(ResumeCli, SigtermWritesACheckpointAndTheCommandThatResumes) {
     EXPECT_NE(r.output.find(" of them after resuming at step "), std::string::npos) << r.output;
 }
 
+TEST(ResumeCli, RefusesAResumeWhoseVtkFrameWasDeletedAndLeavesTheOutputs) {
+  const RunDir run("resume-missing-frame");
+  const std::string log = run.dir + "/log";
+  const pid_t pid = start(run, "-var steps 40000", log);
+  ASSERT_TRUE(wait_for_checkpoint(run, pid)) << slurp(log);
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 3) << slurp(log);
+  const std::string series = slurp(run.out + "/particles.pvd");
+  const std::size_t at = series.find("file=\"");
+  ASSERT_NE(at, std::string::npos) << series;
+  const std::string frame = series.substr(at + 6, series.find('"', at + 6) - at - 6);
+  ASSERT_EQ(std::remove((run.out + "/" + frame).c_str()), 0) << frame;
+  const std::string summary = slurp(run.out + "/summary.json");
+  const Result r = run.polydem("-var steps 40000 --resume");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("the frame " + frame), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is missing"), std::string::npos) << r.output;
+  EXPECT_EQ(slurp(run.out + "/summary.json"), summary) << "a refused resume must leave the outputs as they were";
+  EXPECT_EQ(slurp(run.out + "/particles.pvd"), series);
+}
+
 }  // namespace
 }  // namespace polydem

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/state_stream.hpp"
@@ -169,6 +170,14 @@ void VtkOutput::load_state(StateReader& in, const World& w) {
       in.get(file);
     }
   }
+  // A frame the series lists cannot be written again by the resumed run (its state is gone):
+  // a missing one is refused, rather than left in a .pvd that names a file not there.
+  for (const auto* frames : {&particle_frames_, &contact_frames_})
+    for (const auto& [time, file] : *frames)
+      if (!std::ifstream(w.output_dir + "/" + file))
+        throw StateError("output vtk: the frame " + file + " (t = " + exact(time) + " s), written before this "
+                         "checkpoint, is missing from " + w.output_dir + "/; a resumed run cannot write it again: "
+                         "restore it, or run the case again without --resume");
   // Frames the killed run wrote after the checkpoint are written again, identical, when the
   // resumed run gets there; until then the series must not list them.
   if (particle_frames_.empty()) {
