@@ -7,7 +7,7 @@ target_link_libraries(polydem_cgal_overlap PRIVATE polydem_engine CGAL::CGAL)
 # The VTK writers, likewise in one file, so VTK's many include paths stay there.
 add_library(polydem_vtk_output OBJECT output/vtk/vtk_output.cpp)
 target_include_directories(polydem_vtk_output PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(polydem_vtk_output PRIVATE polydem_engine VTK::CommonCore VTK::CommonDataModel VTK::IOCore VTK::IOXML)
+target_link_libraries(polydem_vtk_output PRIVATE polydem_engine VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOCore VTK::IOXML)
 
 # Built-in plugins, one folder per plugin (<kind>/<name>/), registered by builtin_plugins.cpp.
 add_library(polydem_plugins STATIC

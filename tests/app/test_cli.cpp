@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -165,6 +166,30 @@ source fill_region xlo -0.5 xhi 0.5 ylo 0.01 yhi 0.3 count 40 radii 0.01 seed 1
     EXPECT_NE(r.output.find(remedy), std::string::npos) << r.output;
     if (remedy.rfind("raise", 0) == 0) EXPECT_NE(r.output.find("GiB; this machine has"), std::string::npos) << r.output;
     EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"failed\""), std::string::npos);
+  }
+}
+
+// A disk that fills as a frame is written (here a file-size limit, with SIGXFSZ ignored so that
+// the writes fail with EFBIG as on a full disk they fail with ENOSPC) ends the run with one
+// message at the vtk line, and leaves no half-written file under any name. Before: about 20
+// lines of VTK's own errors, a 4096-byte and a 0-byte .vtp under their final names, and .tmp files.
+TEST(Cli, AFullDiskLeavesNoHalfWrittenVtkFrame) {
+  const std::string dir = test::temp_dir("cli-full-disk");
+  const std::string c = write_case(dir, R"(timestep 1e-4
+boundary box xlo -1 xhi 1 ylo 0 yhi 1
+source fill_region xlo -0.9 xhi 0.9 ylo 0.01 yhi 0.9 count 1500 radii 0.005 seed 1
+output vtk every 10
+run 20
+)");
+  const Result r = shell("trap '' XFSZ; ulimit -f 64; exec " + std::string(POLYDEM_BINARY) + " run " + c + " --out " +
+                         dir + "/out --quiet");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("c.case:4:1: error: output vtk: cannot write"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("vtkXMLPolyDataWriter"), std::string::npos) << "VTK's own error output:\n" << r.output;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir + "/out", ec)) {
+    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+    if (e.path().extension() == ".vtp") ADD_FAILURE() << "a frame under its final name: " << e.path();
   }
 }
 

@@ -97,7 +97,7 @@ TEST(RunReport, AtomicWriteLeavesNoTemporaryAndReplacesTheOldFile) {
   write_file_atomically(dir + "/f.txt", [](std::ostream& o) { o << "old"; });
   write_file_atomically(dir + "/f.txt", [](std::ostream& o) { o << "new"; });
   EXPECT_EQ(slurp(dir + "/f.txt"), "new");
-  EXPECT_FALSE(std::ifstream(dir + "/f.txt.tmp").good());
+  EXPECT_FALSE(std::ifstream(temporary_path(dir + "/f.txt")).good());
   EXPECT_THROW(write_file_atomically("/nonexistent-dir/f.txt", [](std::ostream&) {}), std::runtime_error);
 }
 

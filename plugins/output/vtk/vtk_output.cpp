@@ -3,6 +3,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -34,7 +35,7 @@ vtkNew<vtkDoubleArray> named_array(const char* name, int components) {
 }
 
 void write_polydata(vtkPolyData* data, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_path(path);
   vtkNew<vtkXMLPolyDataWriter> writer;
   vtkNew<vtkZLibDataCompressor> compressor;
   writer->SetFileName(tmp.c_str());
@@ -42,8 +43,16 @@ void write_polydata(vtkPolyData* data, const std::string& path) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();  // raw binary
   writer->SetCompressor(compressor);
-  if (writer->Write() != 1) throw std::runtime_error("cannot write '" + tmp + "' (disk full?)");
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename '" + tmp + "'");
+  // VTK reports a failed write on its own error stream, twenty lines of it, and its return
+  // value misses a full disk; its error code does not. The message is ours, once: VTK's own
+  // display is off for the process (polydem reports every VTK failure itself).
+  vtkObject::GlobalWarningDisplayOff();
+  if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError) {
+    const std::string why = vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
+    std::remove(tmp.c_str());
+    throw std::runtime_error("output vtk: cannot write '" + path + "' (" + why + ")");
+  }
+  publish_atomically(tmp, path);
 }
 
 void write_collection(const std::string& path, const std::vector<std::pair<double, std::string>>& frames) {
