@@ -107,6 +107,18 @@ bool wait_for_checkpoint(const RunDir& run, pid_t pid) {
   return false;
 }
 
+// Starts the run with -var steps 40000, stops it with SIGTERM once it has a checkpoint, and
+// says whether it stopped as a stopped run does (exit status 3); its output goes to `log`.
+testing::AssertionResult stopped_by_sigterm_after_a_checkpoint(const RunDir& run, const std::string& log) {
+  const pid_t pid = start(run, "-var steps 40000", log);
+  if (!wait_for_checkpoint(run, pid)) return testing::AssertionFailure() << "no checkpoint:\n" << slurp(log);
+  kill(pid, SIGTERM);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  if (!(WIFEXITED(raw) && WEXITSTATUS(raw) == 3)) return testing::AssertionFailure() << "not exit 3:\n" << slurp(log);
+  return testing::AssertionSuccess();
+}
+
 TEST(ResumeCli, SigkillAtARandomMomentThenResumeEndsAsTheUninterruptedRun) {
   const RunDir reference("resume-reference");
   const auto begun = std::chrono::steady_clock::now();
@@ -187,12 +199,7 @@ TEST(ResumeCli, SigtermWritesACheckpointAndTheCommandThatResumes) {
   ASSERT_EQ(reference.polydem("-var steps 40000").status, 0);
   const RunDir run("resume-sigterm");
   const std::string log = run.dir + "/log";
-  const pid_t pid = start(run, "-var steps 40000", log);
-  ASSERT_TRUE(wait_for_checkpoint(run, pid)) << slurp(log);
-  ASSERT_EQ(kill(pid, SIGTERM), 0);
-  int raw = 0;
-  waitpid(pid, &raw, 0);
-  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 3) << slurp(log);
+  ASSERT_TRUE(stopped_by_sigterm_after_a_checkpoint(run, log));
   const std::string said = slurp(log);
   const std::size_t at = said.find("to go on:\n  ");
   ASSERT_NE(at, std::string::npos) << said;
@@ -220,12 +227,7 @@ TEST(ResumeCli, SigtermWritesACheckpointAndTheCommandThatResumes) {
 TEST(ResumeCli, RefusesAResumeWhoseVtkFrameWasDeletedAndLeavesTheOutputs) {
   const RunDir run("resume-missing-frame");
   const std::string log = run.dir + "/log";
-  const pid_t pid = start(run, "-var steps 40000", log);
-  ASSERT_TRUE(wait_for_checkpoint(run, pid)) << slurp(log);
-  ASSERT_EQ(kill(pid, SIGTERM), 0);
-  int raw = 0;
-  waitpid(pid, &raw, 0);
-  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 3) << slurp(log);
+  ASSERT_TRUE(stopped_by_sigterm_after_a_checkpoint(run, log));
   const std::string series = slurp(run.out + "/particles.pvd");
   const std::size_t at = series.find("file=\"");
   ASSERT_NE(at, std::string::npos) << series;
