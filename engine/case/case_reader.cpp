@@ -65,8 +65,8 @@ class Reader {
         script_.warnings.push_back("-var " + k + ": no line of " + name_ + " uses ${" + k + "}, so it changes nothing" +
                                    (declared.empty() ? "" : "; the case's variables are " + declared));
     if (script_.commands.empty()) script_.warnings.push_back(name_ + " has no commands: nothing to run");
-    else if (script_.total_steps() == 0 && std::none_of(script_.commands.begin(), script_.commands.end(),
-                                                        [](const Command& c) { return c.type == CommandType::Run; }))
+    else if (std::none_of(script_.commands.begin(), script_.commands.end(),
+                          [](const Command& c) { return c.type == CommandType::Run; }))
       script_.warnings.push_back(name_ + " has no 'run' line: no step will be taken");
     script_.not_runnable = polygons_without_a_polygon_law();
     return std::move(script_);

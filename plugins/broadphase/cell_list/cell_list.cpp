@@ -61,8 +61,11 @@ void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs
                               "raise 'cell_size' (default: about a particle diameter)");
       throw std::runtime_error(what.str() + ", and its corners lie beyond the +-2^31 cells a key holds: raise 'cell_size'");
     }
-    for (std::int64_t cx = coord(box.lo.x()); cx <= coord(box.hi.x()); ++cx)
-      for (std::int64_t cy = coord(box.lo.y()); cy <= coord(box.hi.y()); ++cy) entries_.push_back({key(cx, cy), i});
+    // The cells from the bounds just checked (coord() of the box's corners, computed once).
+    const auto x0 = static_cast<std::int64_t>(lo_x), x1 = static_cast<std::int64_t>(hi_x);
+    const auto y0 = static_cast<std::int64_t>(lo_y), y1 = static_cast<std::int64_t>(hi_y);
+    for (std::int64_t cx = x0; cx <= x1; ++cx)
+      for (std::int64_t cy = y0; cy <= y1; ++cy) entries_.push_back({key(cx, cy), i});
   }
   std::sort(entries_.begin(), entries_.end(),
             [](const Entry& x, const Entry& y) { return x.cell != y.cell ? x.cell < y.cell : x.body < y.body; });
