@@ -288,7 +288,7 @@ def findings(measured, stats):
         def ms_(key):
             v = [m[key] for m in ms]
             return f"{statistics.mean(v):.4g} +- {standard_error(v):.2g}"
-        found = profiles.smallest_found_dip([m["profile"] for m in ms]) if len(ms) >= 4 else float("nan")
+        found = profiles.smallest_found_dip([m["profile"] for m in ms])  # nan below 4 seeds
         lines.append(f"| {source} | {len(ms)} | {d['D']:.3f} | [{d['low']:.3f}, {d['high']:.3f}] | {d['D_x']:.3f} | "
                      f"[{d['low_x']:.3f}, {d['high_x']:.3f}] | {d['verdict']} | {found:.2f} | "
                      f"{ms_('height')} | {ms_('half_width')} | {ms_('angle_deg')} | {ms_('floor_over_weight')} |")

@@ -88,8 +88,7 @@ def run(directory, codes, processes, jobs, seeds, particles, choices=None):
 
 def _mean_se(ms, key):
     v = [m[key] for m in ms]
-    se = statistics.stdev(v) / math.sqrt(len(v)) if len(v) > 1 else float("nan")
-    return f"{statistics.mean(v):.3g} +- {se:.1g}"
+    return f"{statistics.mean(v):.3g} +- {dip.standard_error(v):.1g}"
 
 
 def table(measured, stats, against_base, particles):
@@ -110,7 +109,7 @@ def table(measured, stats, against_base, particles):
         c = against_base.get(name)
         differ = "-" if c is None else (", ".join(k for k, t in (("P", "profile"), ("R", "half_width"), ("H", "height"))
                                                   if c[t]["rejects"]) or "same")
-        found = profiles.smallest_found_dip([m["profile"] for m in ms]) if len(ms) >= 4 else float("nan")
+        found = profiles.smallest_found_dip([m["profile"] for m in ms])  # nan below 4 seeds
         lines.append(f"| {name} | {_changes(changes)} | {len(ms)} | {d['D']:.3f} [{d['low']:.2f}, {d['high']:.2f}] | "
                      f"{d['D_x']:.3f} [{d['low_x']:.2f}, {d['high_x']:.2f}] | {d['verdict']} | {found:.2f} | "
                      f"{_mean_se(ms, 'height')} | {_mean_se(ms, 'half_width')} | {_mean_se(ms, 'angle_deg')} | {differ} |")

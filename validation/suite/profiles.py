@@ -142,7 +142,8 @@ def with_central_dip(profile, dip, width=0.3):
 
 def smallest_found_dip(profiles_, steps=np.arange(0.05, 0.51, 0.05), draws=1000):
     """The power of the verdict on these seeds: the smallest dip (with_central_dip, in steps of
-    0.05) that, added to every seed's profile, the verdict calls a dip; nan if none up to 0.5."""
+    0.05) that, added to every seed's profile, the verdict calls a dip; nan if none up to 0.5
+    (always with fewer than 4 seeds, which have no verdict)."""
     for d in steps:
         rng = np.random.default_rng(2468)
         if dip_with_interval([with_central_dip(p, d) for p in profiles_], rng=rng, draws=draws)["verdict"] == "dip":
