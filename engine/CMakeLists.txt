@@ -26,6 +26,7 @@ add_library(polydem_engine SHARED
   sim/ordered_pass.cpp
   sim/stage_table.cpp
   sim/simulation_state.cpp
+  sim/case_run.cpp
   io/atomic_file.cpp
   io/run_report.cpp
   io/csv_series.cpp

@@ -16,12 +16,11 @@
 #include "core/state_stream.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_directory.hpp"
-#include "io/output_lock.hpp"
 #include "io/run_report.hpp"
 #include "plugin_listing.hpp"
 #include "progress.hpp"
 #include "share_passes_option.hpp"
-#include "sched/thread_pool.hpp"
+#include "sim/case_run.hpp"
 #include "sim/stage_table.hpp"
 
 namespace polydem {
@@ -193,56 +192,41 @@ int run_command(int argc, char** argv) {
               << " steps\n";
     return 0;
   }
-  std::unique_ptr<OutputLock> lock;  // held until the run's last file is written
+  std::unique_ptr<CaseRun> run;
   try {
-    make_directories(o.out_dir);
-    lock = std::make_unique<OutputLock>(o.out_dir);
+    run = std::make_unique<CaseRun>(registry, std::move(script),
+                                    CaseRunOptions{o.threads, o.out_dir, o.resume, o.checkpoint_every, o.adaptive},
+                                    [](const std::string& m) { std::cerr << "polydem: warning: " << m << "\n"; });
+  } catch (const NoCheckpoint& e) {
+    std::cerr << "polydem: " << e.what() << "; run without --resume to start from the beginning\n";
+    return 1;
+  } catch (const StateError& e) {
+    // Nothing ran: the outputs of the run being resumed stay as they are.
+    std::cerr << "polydem: cannot resume: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "polydem: " << e.what() << "\n";
     return 1;
   }
-  ThreadPoolTaskSystem tasks(o.threads);
-  Simulation sim(registry, tasks);
-  sim.adaptive_sharing = o.adaptive;
-  sim.world().output_dir = o.out_dir;
-  const CheckpointDirectory checkpoints(o.out_dir);
-  LoadedCheckpoint resume_from;
-  try {
-    if (o.resume) {
-      resume_from = load_newest_checkpoint(checkpoints, [](const std::string& m) { std::cerr << "polydem: warning: " << m << "\n"; });
-    } else if (const std::size_t stale = checkpoints.clear(); stale > 0 && !o.quiet) {
-      // They describe the run whose outputs this one overwrites: resuming from them would mix two runs.
-      std::cerr << "polydem: removed " << stale << " checkpoint" << (stale > 1 ? "s" : "") << " of an earlier run from "
-                << checkpoints.path() << "/ (this run starts over)\n";
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "polydem: " << e.what() << (o.resume ? "; run without --resume to start from the beginning" : "") << "\n";
-    return 1;
-  }
-  sim.checkpoint_every = o.checkpoint_every >= 0 ? o.checkpoint_every : script.checkpoint_every;
-  std::string last_checkpoint;
-  sim.checkpoint = [&](const Simulation& s) { last_checkpoint = checkpoints.write(s, script); };
+  Simulation& sim = run->sim();
+  if (const std::size_t stale = run->stale_checkpoints_removed(); stale > 0 && !o.quiet)
+    std::cerr << "polydem: removed " << stale << " checkpoint" << (stale > 1 ? "s" : "") << " of an earlier run from "
+              << run->checkpoints().path() << "/ (this run starts over)\n";
   ProgressMonitor progress(o.quiet);
   if (!o.quiet) {
-    std::cerr << "polydem: " << o.case_path << ", " << script.total_steps() << " steps on " << o.threads
+    std::cerr << "polydem: " << o.case_path << ", " << run->script().total_steps() << " steps on " << o.threads
               << " thread" << (o.threads > 1 ? "s" : "") << ", output in " << o.out_dir << "/\n";
     if (sim.checkpoint_every > 0)
-      std::cerr << "polydem: a checkpoint every " << sim.checkpoint_every << " steps in " << checkpoints.path() << "/\n";
-    if (o.resume) std::cerr << "polydem: resuming from " << resume_from.path << " (step " << resume_from.step << ")\n";
+      std::cerr << "polydem: a checkpoint every " << sim.checkpoint_every << " steps in " << run->checkpoints().path() << "/\n";
+    if (o.resume) std::cerr << "polydem: resuming from " << run->resumed_from() << " (step " << run->resumed_from_step() << ")\n";
   }
   watch_stop_signals();
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   std::string error;
   try {
-    if (o.resume) resume_from_checkpoint(sim, script, resume_from, &progress);
-    else sim.execute(script, &progress);
-    sim.finish();
-  } catch (const StateError& e) {
-    // Nothing ran: leave the outputs of the run being resumed as they are.
-    progress.end();
-    std::cerr << "polydem: cannot resume: " << e.what() << "\n";
-    return 1;
+    run->run_script(&progress);
+    run->finish_observers();
   } catch (const CaseError& e) {  // a command that failed as it ran: it names its line itself
     progress.end();
     error = e.what();
@@ -257,13 +241,7 @@ int run_command(int argc, char** argv) {
   progress.end();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   try {
-    // A failed run's particles are evidence, not a result: they go under a name that says so.
-    const std::string state = error.empty() ? "/final.csv" : "/failed_state.csv";
-    const std::string other = error.empty() ? "/failed_state.csv" : "/final.csv";
-    write_final_csv(o.out_dir + state, sim.world().bodies);
-    std::remove((o.out_dir + other).c_str());  // an earlier run's, which would contradict this one
-    write_summary_json(o.out_dir + "/summary.json", sim, script,
-                       {o.case_path, o.threads, wall, o.resume ? resume_from.step : -1, error});
+    run->write_results(wall, error);
   } catch (const std::exception& e) {
     std::cerr << "polydem: error: " << e.what() << "\n";
     return 1;
@@ -276,16 +254,16 @@ int run_command(int argc, char** argv) {
     std::cerr << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
               << sim.world().time << " s); all outputs in " << o.out_dir
               << "/ are complete for that step.\n";
-    if (!last_checkpoint.empty())
-      std::cerr << "polydem: checkpoint " << last_checkpoint << " written; to go on:\n  " << resume_command(argc, argv)
+    if (!run->last_checkpoint().empty())
+      std::cerr << "polydem: checkpoint " << run->last_checkpoint() << " written; to go on:\n  " << resume_command(argc, argv)
                 << "\n";
     return kExitInterrupted;
   }
   if (status == 0 && !o.quiet)
     std::cerr << "polydem: done: " << sim.world().bodies.mobile_count() << " particles, " << sim.steps_run()
               << " steps"
-              << (o.resume ? " (" + std::to_string(sim.world().step - resume_from.step) + " of them after resuming at step " +
-                                 std::to_string(resume_from.step) + ")"
+              << (o.resume ? " (" + std::to_string(sim.world().step - run->resumed_from_step()) +
+                                 " of them after resuming at step " + std::to_string(run->resumed_from_step()) + ")"
                            : std::string())
               << " in " << std::setprecision(3) << wall << " s; state hash "
               << hash_text(state_hash(sim.world().bodies)) << "\n";

@@ -89,7 +89,7 @@ LoadedCheckpoint load_newest_checkpoint(const CheckpointDirectory& dir, const st
   throw StateError("no usable checkpoint in " + dir.path() + "/ (every one is damaged, see above)");
 }
 
-void resume_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint, RunMonitor* monitor) {
+void restore_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint) {
   StateReader in(checkpoint.payload, checkpoint.path);
   StateReader c = in.block("case");
   const auto fingerprint = c.get<std::uint64_t>();
@@ -100,7 +100,12 @@ void resume_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedChe
   if (!difference.empty() || fingerprint != case_fingerprint(resolved_commands(script)))
     throw StateError(checkpoint.path + " belongs to another version of the case, which would take another course: " +
                      difference + ". Restore the case (and its -var values), or run without --resume to start over");
-  sim.resume(script, in, monitor);
+  sim.restore(script, in);
+}
+
+void resume_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint, RunMonitor* monitor) {
+  restore_from_checkpoint(sim, script, checkpoint);
+  sim.go_on(script, monitor);
 }
 
 }  // namespace polydem

@@ -44,7 +44,9 @@ struct LoadedCheckpoint {
 LoadedCheckpoint load_newest_checkpoint(const CheckpointDirectory& dir, const std::function<void(const std::string&)>& warn);
 
 // Checks that `script` is the checkpoint's case (throws StateError naming the first line that
-// differs), then resumes `sim` with it: see Simulation::resume.
+// differs), then restores `sim` to it (Simulation::restore); go_on() then finishes the run.
+void restore_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint);
+// restore_from_checkpoint, then Simulation::go_on: see Simulation::resume.
 void resume_from_checkpoint(Simulation& sim, CaseScript& script, const LoadedCheckpoint& checkpoint, RunMonitor* monitor);
 
 // The payload for `sim` running `script` (what write() seals), for tests.

@@ -4,6 +4,7 @@
 #include "../core/spatial_order.hpp"
 #include "fused_pass.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <initializer_list>
@@ -87,11 +88,14 @@ void Simulation::ensure_core_stages() {
   world_.force_law = force_.get();
 }
 
-void Simulation::execute(CaseScript& script, RunMonitor* monitor) { execute_from(script, 0, monitor); }
+void Simulation::execute(CaseScript& script, RunMonitor* monitor) {
+  execute_commands(script, 0, script.commands.size(), monitor);
+}
 
-void Simulation::execute_from(CaseScript& script, std::size_t first, RunMonitor* monitor) {
+void Simulation::execute_commands(CaseScript& script, std::size_t first, std::size_t end, RunMonitor* monitor) {
   const long long total = script.total_steps();
-  for (std::size_t k = first; k < script.commands.size(); ++k) {
+  interrupted_ = false;
+  for (std::size_t k = first; k < std::min(end, script.commands.size()); ++k) {
     if (interrupted_) return;
     position_.command = k;
     execute(script.commands[k], total, monitor);
@@ -430,7 +434,8 @@ void Simulation::check_state() const {
                           " s) particle " + std::to_string(b.id[i]) + " has a non-finite " + what +
                           ". Usually the time step is too large for the contact stiffness (stable estimate " +
                           fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
-                          " s) or particles were created deeply overlapping; lower 'timestep'.");
+                          " s) or particles were created deeply overlapping; lower 'timestep'.",
+                          world_.step, b.id[i]);
   }
   check_overlaps();
   check_domain();
@@ -459,7 +464,8 @@ void Simulation::check_domain() const {
                           fmt(x.x()) + ", " + fmt(x.y()) + "), more than ten times the walls' extent away from them. "
                           "If it fell past a floor's end, add 'boundary drain below Y'; if it was shot out, the "
                           "time step is too large for the contacts (stable estimate " +
-                          fmt(force_ ? force_->stable_timestep(world_) : 0.0) + " s).");
+                          fmt(force_ ? force_->stable_timestep(world_) : 0.0) + " s).",
+                          world_.step, b.id[i]);
   }
 }
 
@@ -485,7 +491,8 @@ void Simulation::check_overlaps() const {
                           " s) " + name(c.i) + " and " + name(c.j) + " " + what +
                           ". The contacts are far too soft for the load, or the time step too large for them "
                           "(stable estimate " + fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
-                          " s): raise the stiffness or lower 'timestep'.");
+                          " s): raise the stiffness or lower 'timestep'.",
+                          world_.step, b.id[small]);
   }
 }
 

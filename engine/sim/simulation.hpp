@@ -21,9 +21,12 @@
 
 namespace polydem {
 
-// A run that cannot go on (non-finite state, a missing stage). The message says where and why.
+// A run that cannot go on (non-finite state, a missing stage). The message says where and why;
+// `step` and `particle` (the particle's id) say it as data where there is one (-1 where not).
 struct SimulationError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit SimulationError(const std::string& what, long long step = -1, long long particle = -1)
+      : std::runtime_error(what), step(step), particle(particle) {}
+  long long step, particle;
 };
 
 // Told about progress after every step; may ask the run to stop early.
@@ -52,6 +55,10 @@ class Simulation {
 
   // Executes every command of the script; `monitor` may be null.
   void execute(CaseScript& script, RunMonitor* monitor);
+  // Executes commands [first, end) of the script, in order, until a monitor stops a run. A
+  // script may be executed in parts this way (its setup first, its runs later): the result is
+  // the same as execute()'s. Clears interrupted() first.
+  void execute_commands(CaseScript& script, std::size_t first, std::size_t end, RunMonitor* monitor);
   // Executes one command (Stage commands hand their stage over).
   void execute(Command& command, long long total_steps, RunMonitor* monitor);
   // Advances `steps` steps (stages missing by then get their defaults); with a settle rule,
@@ -104,7 +111,8 @@ class Simulation {
   // and executes the rest. Throws StateError when the state does not fit the script.
   void resume(CaseScript& script, StateReader& state, RunMonitor* monitor);
   // resume's two halves: restore leaves the simulation exactly as save_state found it (a
-  // second save_state writes the same bytes); go_on finishes the run command and the rest.
+  // second save_state writes the same bytes); go_on finishes the run command position() is in
+  // (restored, or stopped by a monitor) and executes the rest. go_on clears interrupted() first.
   void restore(CaseScript& script, StateReader& state);
   void go_on(CaseScript& script, RunMonitor* monitor);
 
@@ -144,7 +152,6 @@ class Simulation {
   // throws as the run goes (observing, finishing, finding pairs) is reported at that line.
   void add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage, bool act = true,
                  const CaseLocation* where = nullptr);
-  void execute_from(CaseScript& script, std::size_t first, RunMonitor* monitor);
   // The steps of the current run command from position_.steps_done on; see run().
   bool advance(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle);
   void load_loop_state(StateReader& in);

@@ -127,10 +127,12 @@ void Simulation::restore(CaseScript& script, StateReader& in) {
 
 void Simulation::go_on(CaseScript& script, RunMonitor* monitor) {
   const ScriptPosition at = position_;
+  interrupted_ = false;
   const Command& current = script.commands[at.command];
   const SettleRule rule{current.settle_tolerance, current.settle_hold};
   advance(current.steps, script.total_steps(), monitor, current.until_settled ? &rule : nullptr);
-  execute_from(script, at.command + 1, monitor);
+  if (interrupted_) return;
+  execute_commands(script, at.command + 1, script.commands.size(), monitor);
 }
 
 }  // namespace polydem
