@@ -43,6 +43,11 @@ include(cmake/sanitizers.cmake)
 add_subdirectory(engine)
 add_subdirectory(plugins)
 add_subdirectory(engine/app)
+# The Python module (docs/python.md); needs pybind11-dev and python3-dev.
+option(POLYDEM_PYTHON "build the Python module polydem" ON)
+if(POLYDEM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

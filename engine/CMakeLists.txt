@@ -7,6 +7,7 @@ add_library(polydem_engine SHARED
   core/registry.cpp
   core/stages.cpp
   core/contact_table.cpp
+  core/contact_rows.cpp
   core/shape_library.cpp
   core/posed_corners.cpp
   core/state_stream.cpp
@@ -34,6 +35,7 @@ add_library(polydem_engine SHARED
   io/checkpoint_format.cpp
   io/checkpoint_directory.cpp
   io/output_lock.cpp
+  io/result_table_csv.cpp
   export/model_export.cpp
   core/simd_check.cpp
 )

@@ -12,6 +12,7 @@ if [ "$(id -u)" -ne 0 ]; then
   [ -z "${DEBIAN_FRONTEND:-}" ] || AS_ROOT+=(env "DEBIAN_FRONTEND=$DEBIAN_FRONTEND")
 fi
 "${AS_ROOT[@]}" apt-get update -q
-"${AS_ROOT[@]}" apt-get install -y -q cmake ninja-build g++ libeigen3-dev libcgal-dev libboost-thread-dev libgtest-dev libvtk9-dev python3-numpy python3-matplotlib
+"${AS_ROOT[@]}" apt-get install -y -q cmake ninja-build g++ libeigen3-dev libcgal-dev libboost-thread-dev libgtest-dev libvtk9-dev python3-numpy python3-matplotlib \
+  pybind11-dev python3-dev python3-pytest
 # The peer codes the validation tests run (without recommends: liggghts recommends paraview).
 "${AS_ROOT[@]}" apt-get install -y -q --no-install-recommends yade liggghts lammps

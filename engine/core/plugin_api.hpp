@@ -10,15 +10,9 @@
 
 namespace polydem {
 
-// Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes layout.
-inline constexpr int kPluginAbiVersion = 10;  // 2: Stage::save_state / load_state; 3: ranged stages;
-                                            // 4: Contact laid out for the per-body sum;
-                                            // 5: ContactTable loads, ForceLaw::confirms_polygon_overlap;
-                                            // 6: TaskSystem::set_alone; 7: Contact::crossing,
-                                            // Broadphase::current_pairs and boxes_posed,
-                                            // ContactTable::key_version; 8: Observer::observes_at;
-                                            // 9: the force law writes ContactTable::loads, not the records;
-                                            // 10: Observer::files, Source::makes_polygons
+// Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes
+// layout; docs/plugin_abi.md says what each version changed.
+inline constexpr int kPluginAbiVersion = 11;
 
 extern "C" {
 struct PluginLibrary {

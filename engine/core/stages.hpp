@@ -159,6 +159,13 @@ class Boundary : public Stage {
 };
 
 // Called after every step; decides itself when to act, and writes its files in finish.
+// A probe's current result as named columns of equal length (the columns of the file it
+// writes), for callers that read it without the file: the Python module.
+struct ResultTable {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;  // columns[k] is the column names[k]
+};
+
 class Observer : public Stage {
  public:
   virtual void observe(const World& world) = 0;
@@ -172,6 +179,9 @@ class Observer : public Stage {
   // The files and directories it writes, relative to the output directory (numbered series by
   // their first name), so that the case reader refuses two lines that would write one file.
   virtual std::vector<std::string> files() const { return {}; }
+  // The result as it stands now (a window's mean so far), or an empty table where there is none
+  // to offer (series writers). Never changes the observer.
+  virtual ResultTable results() const { return {}; }
 };
 
 // Measurements (pressures, stresses, energies) that accumulate over steps.

@@ -19,16 +19,22 @@ std::vector<std::size_t> mobile_in_id_order(const ParticleStore& b) {
   return order;
 }
 
-void write_outlines_csv(std::ostream& out, const World& w, const std::vector<std::size_t>& order) {
+std::vector<Vec2> outline(const World& w, std::size_t i) {
   const ParticleStore& b = w.bodies;
+  const Shape& s = w.shapes[b.shape[i]];
+  const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
+  std::vector<Vec2> corners;
+  corners.reserve(s.vertices.size());
+  for (const Vec2& v : s.vertices) corners.push_back(b.position[i] + rotate(v, c, sn));
+  return corners;
+}
+
+void write_outlines_csv(std::ostream& out, const World& w, const std::vector<std::size_t>& order) {
   out << "id,k,x,y\n";
   for (std::size_t i : order) {
-    const Shape& s = w.shapes[b.shape[i]];
-    const double c = std::cos(b.angle[i]), sn = std::sin(b.angle[i]);
-    for (std::size_t k = 0; k < s.vertices.size(); ++k) {
-      const Vec2 p = b.position[i] + rotate(s.vertices[k], c, sn);
-      out << b.id[i] << ',' << k << ',' << exact(p.x()) << ',' << exact(p.y()) << '\n';
-    }
+    const std::vector<Vec2> corners = outline(w, i);
+    for (std::size_t k = 0; k < corners.size(); ++k)
+      out << w.bodies.id[i] << ',' << k << ',' << exact(corners[k].x()) << ',' << exact(corners[k].y()) << '\n';
   }
 }
 

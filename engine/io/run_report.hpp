@@ -25,6 +25,9 @@ std::string hash_text(std::uint64_t hash);  // "0x" and 16 hex digits
 
 void write_final_csv(const std::string& path, const ParticleStore& bodies);
 
+// The world-frame corners of body i, from its position and angle (none for a disc).
+std::vector<Vec2> outline(const World& world, std::size_t i);
+
 // outlines.csv: id,k,x,y, the world-frame corners of every polygon among `order` (discs have
 // none), as particles_csv writes it and `source file ... outlines` reads it back.
 void write_outlines_csv(std::ostream& out, const World& world, const std::vector<std::size_t>& order);

@@ -62,18 +62,30 @@ void CaseRun::run_script(RunMonitor* monitor) {
   next_ = pending_ ? sim_->position().command + 1 : script_.commands.size();
 }
 
+std::string CaseRun::pending_run() const {
+  if (!pending_) return {};
+  const Command& c = script_.commands[sim_->position().command];
+  return "the case's 'run' on line " + std::to_string(c.where.line) + " was stopped after " +
+         std::to_string(sim_->position().steps_done) + " of its " + std::to_string(c.steps) +
+         " steps: finish it with run_script() first, then run steps of your own";
+}
+
 bool CaseRun::extra_steps(long long steps, RunMonitor* monitor, const Simulation::SettleRule* settle) {
-  if (pending_) {
-    const Command& c = script_.commands[sim_->position().command];
-    throw std::logic_error("the case's 'run' on line " + std::to_string(c.where.line) + " was stopped after " +
-                           std::to_string(sim_->position().steps_done) + " of its " + std::to_string(c.steps) +
-                           " steps: finish the script first (run_script), then run steps of your own");
-  }
-  if (!off_script_ && sim_->checkpoint_every > 0 && warn_)
-    warn_("no more checkpoints: steps run outside the case's own 'run' lines take a course no resume of the case "
-          "can reproduce");
-  off_script_ = true;
+  if (pending_) throw std::logic_error(pending_run());
+  went_off_script();
   return sim_->run(steps, steps, monitor, settle);
+}
+
+void CaseRun::extra_command(Command& command) {
+  went_off_script();
+  sim_->execute(command, 0, nullptr);
+}
+
+void CaseRun::went_off_script() {
+  if (!off_script_ && sim_->checkpoint_every > 0 && warn_)
+    warn_("no more checkpoints: steps, commands or changes outside the case's own lines take a course no resume "
+          "of the case can reproduce");
+  off_script_ = true;
 }
 
 void CaseRun::finish_observers() {

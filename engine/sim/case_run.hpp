@@ -51,6 +51,7 @@ class CaseRun {
   Simulation& sim() { return *sim_; }
   const Simulation& sim() const { return *sim_; }
   CaseScript& script() { return script_; }
+  const CaseScript& script() const { return script_; }
   const CaseRunOptions& options() const { return options_; }
 
   // Executes the commands before the first `run` line (the setup), if not yet executed.
@@ -62,9 +63,16 @@ class CaseRun {
   bool script_done() const;
   // Whether a run command of the script is half done (a stop or a restored checkpoint left it).
   bool run_pending() const { return pending_; }
+  // What is pending, as a message refusing steps of one's own ("" when nothing is).
+  std::string pending_run() const;
   // Steps outside the script: Simulation::run(steps) with this run's bookkeeping. Refused
   // (std::logic_error) while a run command of the script is half done.
   bool extra_steps(long long steps, RunMonitor* monitor, const Simulation::SettleRule* settle);
+  // A command of the caller's own (a stage line replacing the force law, say), executed now.
+  // Like extra_steps, it takes the run off the script's course: no checkpoint after it.
+  void extra_command(Command& command);
+  // The caller changed the state (moved particles): off the script's course as well.
+  void went_off_script();
   bool ran_off_script() const { return off_script_; }
 
   // Lets probes and outputs write their files; once (later calls do nothing).

@@ -522,6 +522,13 @@ void Simulation::finish() {
     at_line(observer_where_[k], observers_[k].get(), [&] { observers_[k]->finish(world_); });
 }
 
+std::vector<std::pair<std::string, const Observer*>> Simulation::observers() const {
+  std::vector<std::pair<std::string, const Observer*>> list;
+  for (const StageSlot& slot : slots_)
+    if (const auto* o = dynamic_cast<const Observer*>(slot.stage)) list.emplace_back(slot.name, o);
+  return list;
+}
+
 std::vector<std::pair<std::string, std::string>> Simulation::pipeline() const {
   std::vector<std::pair<std::string, std::string>> names;
   for (const StageSlot& slot : slots_) names.emplace_back(slot.kind, slot.name);

@@ -85,6 +85,8 @@ class Simulation {
   const std::vector<std::unique_ptr<Source>>& sources() const { return sources_; }
   const std::vector<std::unique_ptr<Boundary>>& boundaries() const { return boundaries_; }
   const ForceLaw* force() const { return force_.get(); }
+  // The probes and outputs in case order, each with its plugin's name.
+  std::vector<std::pair<std::string, const Observer*>> observers() const;
   // Names of the plugins in use, by kind, for the summary.
   std::vector<std::pair<std::string, std::string>> pipeline() const;
 

@@ -7,7 +7,7 @@
 #include "core/memory_estimate.hpp"
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
-#include "io/atomic_file.hpp"
+#include "io/result_table_csv.hpp"
 
 namespace polydem {
 
@@ -119,12 +119,8 @@ std::vector<double> BasePressure::contact_counts() const {
   return n;
 }
 
-void BasePressure::finish(const World& w) {
-  const std::vector<double> x = centres(), p = pressure(), n = contact_counts();
-  write_file_atomically(w.output_dir + "/" + p_.file, [&](std::ostream& out) {
-    out << "x,p,contacts\n";
-    for (std::size_t k = 0; k < x.size(); ++k) out << exact(x[k]) << ',' << exact(p[k]) << ',' << exact(n[k]) << '\n';
-  });
-}
+ResultTable BasePressure::results() const { return {{"x", "p", "contacts"}, {centres(), pressure(), contact_counts()}}; }
+
+void BasePressure::finish(const World& w) { write_table_csv(w.output_dir + "/" + p_.file, results()); }
 
 }  // namespace polydem

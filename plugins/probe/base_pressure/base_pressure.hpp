@@ -29,6 +29,8 @@ class BasePressure final : public Probe {
   bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;
   std::vector<std::string> files() const override { return {p_.file}; }
+  // x (m, bin centres), p (Pa), contacts: the file's columns.
+  ResultTable results() const override;
   // Bin centres and the window's mean pressure (Pa) and contact count, for tests and writers.
   std::vector<double> centres() const;
   std::vector<double> pressure() const;

@@ -6,7 +6,7 @@
 #include "core/memory_estimate.hpp"
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
-#include "io/atomic_file.hpp"
+#include "io/result_table_csv.hpp"
 
 namespace polydem {
 
@@ -120,16 +120,18 @@ std::vector<StressCell> StressField::cells(std::size_t& columns) const {
   return out;
 }
 
-void StressField::finish(const World& w) {
+ResultTable StressField::results() const {
   std::size_t columns = 0;
   const std::vector<StressCell> grid = cells(columns);
-  write_file_atomically(w.output_dir + "/" + p_.file, [&](std::ostream& out) {
-    out << "x,y,sxx,sxy,syy,s1,s2,angle,particles\n";
-    for (const StressCell& c : grid)
-      out << exact(c.centre.x()) << ',' << exact(c.centre.y()) << ',' << exact(c.stress(0, 0)) << ','
-          << exact(c.stress(0, 1)) << ',' << exact(c.stress(1, 1)) << ',' << exact(c.s1) << ',' << exact(c.s2) << ','
-          << exact(c.angle_degrees) << ',' << exact(c.particles) << '\n';
-  });
+  ResultTable t{{"x", "y", "sxx", "sxy", "syy", "s1", "s2", "angle", "particles"}, std::vector<std::vector<double>>(9)};
+  for (const StressCell& c : grid) {
+    const double row[] = {c.centre.x(), c.centre.y(), c.stress(0, 0), c.stress(0, 1), c.stress(1, 1),
+                          c.s1,         c.s2,         c.angle_degrees, c.particles};
+    for (std::size_t k = 0; k < 9; ++k) t.columns[k].push_back(row[k]);
+  }
+  return t;
 }
+
+void StressField::finish(const World& w) { write_table_csv(w.output_dir + "/" + p_.file, results()); }
 
 }  // namespace polydem

@@ -37,6 +37,8 @@ class StressField final : public Probe {
   bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;
   std::vector<std::string> files() const override { return {p_.file}; }
+  // x, y (m, cell centres), sxx, sxy, syy, s1, s2 (Pa), angle (degrees), particles: the file's columns.
+  ResultTable results() const override;
   // The grid over the last sample's particles, averaged over the window.
   std::vector<StressCell> cells(std::size_t& columns) const;
   // The sample window.
