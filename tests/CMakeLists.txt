@@ -116,6 +116,9 @@ add_test(NAME Validation.DipWhereTiny
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/dip_where_tiny)
 set_tests_properties(Validation.DipTiny Validation.DipWhereTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
+# The validation's copy of polydem for its long runs loads nothing from build/ (a few seconds).
+add_test(NAME Validation.FrozenBinary COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_freeze_polydem.py)
+set_tests_properties(Validation.FrozenBinary PROPERTIES ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>")
 add_subdirectory(fuzz)
 # docs/plugins.md's generated part is what `polydem plugins` prints (scripts/plugins_doc.py).
 add_test(NAME Docs.PluginsListIsGenerated

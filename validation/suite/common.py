@@ -2,6 +2,7 @@
 import csv
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import time
@@ -21,6 +22,38 @@ def polydem_binary():
     if not path.exists():
         sys.exit(f"validation: no polydem binary at {path}; build it (README) or set POLYDEM")
     return path
+
+
+_frozen = None
+
+
+def freeze_polydem(directory):
+    """Copies the polydem binary and the polydem libraries it loads (libpolydem_engine.so) into
+    `directory`, each under a new inode, and points every later run at the copies (POLYDEM and
+    LD_LIBRARY_PATH, which the dynamic loader searches before the binary's RUNPATH into the build
+    tree). A rebuild during a study of hours then cannot reach its runs: on this kernel (6.18) a
+    file a running process maps can be rewritten beneath it, and a 1000-grain run whose build was
+    relinked died with SIGSEGV as it finished (2026-12-22). Copying the binary alone was not
+    enough: it still loaded the engine from build/engine/. Once per process; returns the copy."""
+    global _frozen
+    if _frozen:
+        return _frozen
+    directory = pathlib.Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    binary = polydem_binary()
+    libraries = []
+    for line in subprocess.run(["ldd", str(binary)], capture_output=True, text=True, check=True).stdout.splitlines():
+        words = line.split()
+        if len(words) >= 3 and words[0].startswith("libpolydem") and words[1] == "=>":
+            libraries.append(pathlib.Path(words[2]))
+    for source in [binary] + libraries:
+        tmp = directory / f"{source.name}.{os.getpid()}.tmp"
+        shutil.copy2(source, tmp)
+        os.replace(tmp, directory / source.name)  # a run of an earlier study still holds the old inode
+    os.environ["POLYDEM"] = str(directory / binary.name)
+    os.environ["LD_LIBRARY_PATH"] = ":".join(filter(None, [str(directory), os.environ.get("LD_LIBRARY_PATH")]))
+    _frozen = directory / binary.name
+    return _frozen
 
 
 class RunFailed(RuntimeError):

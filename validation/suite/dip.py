@@ -32,7 +32,7 @@ import subprocess
 import sys
 
 from . import profiles, runner
-from .common import VALIDATION, RunFailed, polydem_binary, read_csv, run_logged, write_csv
+from .common import VALIDATION, RunFailed, freeze_polydem, polydem_binary, read_csv, run_logged, write_csv
 from .floor import heap_floor_contacts, heap_members, heap_shape
 
 CASES = {"point": VALIDATION / "cases" / "dip_point.case", "rain": VALIDATION / "cases" / "dip_rain.case"}
@@ -75,24 +75,6 @@ def run_key(source, variables):
     return {"case": CASES[source].name, "case_sha256": hashlib.sha256(text).hexdigest(), "variables": variables}
 
 
-# The binary a study's runs use: a copy taken when the study starts (study_binary), so that a
-# rebuild of build/polydem during a study of hours cannot reach its runs. On this kernel (6.18) a
-# running executable can be rewritten in place; a 1000-grain run whose binary was relinked
-# beneath it died with SIGSEGV as it finished (2026-12-22).
-_binary = None
-
-
-def study_binary(directory):
-    """Copies polydem_binary() into `directory` under a new inode and returns the copy's path."""
-    global _binary
-    directory.mkdir(parents=True, exist_ok=True)
-    copy, tmp = directory / "polydem", directory / f"polydem.{os.getpid()}.tmp"
-    shutil.copy2(polydem_binary(), tmp)
-    os.replace(tmp, copy)  # a run of an earlier study still holds the old inode
-    _binary = copy
-    return copy
-
-
 def run_one(source, variables, directory, record_path, threads):
     """Runs (or resumes, or skips) one seed of one construction; returns its record."""
     directory, record_path = pathlib.Path(directory), pathlib.Path(record_path)
@@ -110,7 +92,7 @@ def run_one(source, variables, directory, record_path, threads):
         shutil.rmtree(directory, ignore_errors=True)  # nothing of another run may be read as this one's
         directory.mkdir(parents=True)
         started.write_text(json.dumps(key))
-    binary = _binary or polydem_binary()
+    binary = polydem_binary()  # the study's frozen copy (common.freeze_polydem)
     argv = [binary, "run", CASES[source], "--out", directory / "raw", "--threads", threads, "--quiet",
             "--checkpoint-every", CHECKPOINT_EVERY] + (["--resume"] if resume else [])
     for k, v in variables.items():
@@ -167,7 +149,7 @@ def execute(tasks, processes, jobs, runs_dir, label="dip"):
         return record
 
     if not runner.ANALYSE_ONLY and tasks:
-        study_binary(pathlib.Path(runs_dir) / ".bin")
+        freeze_polydem(pathlib.Path(runs_dir) / ".bin")
     outcome = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         futures = {pool.submit(one, key): key for key in tasks}
