@@ -68,11 +68,29 @@ class Reader {
     else if (std::none_of(script_.commands.begin(), script_.commands.end(),
                           [](const Command& c) { return c.type == CommandType::Run; }))
       script_.warnings.push_back(name_ + " has no 'run' line: no step will be taken");
+    warn_probes_after_the_last_run();
     script_.not_runnable = polygons_without_a_polygon_law();
     return std::move(script_);
   }
 
  private:
+  // A probe samples after steps; one declared after the last run samples none, and its file holds
+  // only a header (outputs that write the final state at the end are fine there).
+  void warn_probes_after_the_last_run() {
+    std::size_t last_run = script_.commands.size();
+    for (std::size_t k = 0; k < script_.commands.size(); ++k)
+      if (script_.commands[k].type == CommandType::Run) last_run = k;
+    if (last_run == script_.commands.size()) return;
+    for (std::size_t k = last_run + 1; k < script_.commands.size(); ++k) {
+      const Command& c = script_.commands[k];
+      if (c.type == CommandType::Stage && c.plugin->kind == StageKind::Probe)
+        script_.warnings.push_back(c.where.file + ":" + std::to_string(c.where.line) + ": probe " + c.plugin->name +
+                                   " comes after the last 'run' (line " +
+                                   std::to_string(script_.commands[last_run].where.line) +
+                                   "): it samples no step, so its file will hold no data; move it before the 'run'");
+    }
+  }
+
   CaseLocation at(const Word* w) const {
     CaseLocation loc{name_, line_no_, 0, line_text_, ""};
     if (w) {

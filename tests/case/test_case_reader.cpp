@@ -83,6 +83,15 @@ TEST_F(CaseReader, AVarThatNoLineUsesIsWarned) {
   EXPECT_TRUE(read("variable half 1\ntimestep 1e-5\nrun 1\n", {{"half", "2"}}).warnings.empty());
 }
 
+TEST_F(CaseReader, AProbeAfterTheLastRunIsWarned) {
+  const CaseScript late = read("timestep 1e-5\nrun 10\nprobe wall_force every 5\noutput particles_csv\n");
+  ASSERT_EQ(late.warnings.size(), 1u);  // the output writes the final state at the end: fine there
+  EXPECT_TRUE(contains(late.warnings[0], "test.case:3: probe wall_force comes after the last 'run' (line 2)"))
+      << late.warnings[0];
+  EXPECT_TRUE(read("timestep 1e-5\nprobe wall_force every 5\nrun 10\nrun 5\n").warnings.empty());
+  EXPECT_EQ(read("timestep 1e-5\nrun 10\nprobe wall_force every 5\nrun 5\n").warnings.size(), 0u);
+}
+
 TEST_F(CaseReader, ACaseWithNothingToRunIsWarned) {
   const CaseScript empty = read("# only a comment\n");
   ASSERT_EQ(empty.warnings.size(), 1u);
