@@ -12,6 +12,11 @@
 namespace polydem {
 namespace {
 
+// A line as read, without the carriage return of a CRLF file (a spreadsheet's export).
+void drop_carriage_return(std::string& line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+}
+
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream in(line);
@@ -28,6 +33,8 @@ class CsvReader {
     if (!in_) throw std::runtime_error("cannot read particle file '" + path + "'");
     std::string line;
     if (!std::getline(in_, line)) throw std::runtime_error(path + ": empty file; expected a header line");
+    drop_carriage_return(line);
+    if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark: not the first column's name
     const std::vector<std::string> header = split_csv(line);
     for (std::size_t k = 0; k < header.size(); ++k) column_[header[k]] = k;
   }
@@ -37,6 +44,7 @@ class CsvReader {
     std::string line;
     while (std::getline(in_, line)) {
       ++line_;
+      drop_carriage_return(line);
       if (line.empty()) continue;
       cells_ = split_csv(line);
       return true;

@@ -43,6 +43,19 @@ TEST(FileSource, LoadsEveryColumnExactly) {
   EXPECT_DOUBLE_EQ(b.inertia[1], 0.5 * b.mass[1] * 0.005 * 0.005);
 }
 
+// A spreadsheet's export: CRLF line ends and a UTF-8 byte-order mark. Read as the plain file is.
+TEST(FileSource, ReadsCrlfAndAByteOrderMark) {
+  const std::string rows = "x,y,radius\r\n0.1,0.2,0.004\r\n0.3,0.2,0.005\r\n";
+  for (const std::string& text : {rows, "\xEF\xBB\xBF" + rows}) {
+    auto run = test::run_case("source file path " + write("crlf.csv", text) + "\n");
+    const ParticleStore& b = run->world().bodies;
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_EQ(b.position[0].x(), 0.1);  // the first column, whose name follows the mark
+    EXPECT_EQ(b.position[1], Vec2(0.3, 0.2));
+    EXPECT_EQ(b.radius[1], 0.005);
+  }
+}
+
 TEST(FileSource, SaysWhatIsWrongAndWhere) {
   EXPECT_NE(error_of("x,y\n0,0\n").find("no column 'radius'"), std::string::npos);
   EXPECT_NE(error_of("x,y,radius\n0,0,0.01\n0,zero,0.01\n").find(":3: 'zero' in column y"), std::string::npos);
