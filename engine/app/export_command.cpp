@@ -38,7 +38,7 @@ law is 'hooke ... damping GAMMA_N', its walls are 'box' (and 'drain'), and its s
 fill_region, particle or point_source; polygons become discs of equal area for the disc codes.
   --processes P     MPI ranks or threads the deck is written for (default 1)
   --sample-every K  every code writes every particle's state every K steps (default: end only)
-  -var NAME VALUE   as for 'run'
+  -var NAME VALUE   as for 'run' (or -v NAME VALUE)
 The translators are found in $POLYDEM_VALIDATION_DIR or the source tree's validation/.
 )";
 
@@ -94,7 +94,7 @@ int export_command(int argc, char** argv) {
       processes = whole_number(a, value("a count"), 1);
     } else if (a == "--sample-every") {
       options.sample_every = whole_number(a, value("a step count"), 0);
-    } else if (a == "-var" || a == "--var") {
+    } else if (a == "-var" || a == "--var" || a == "-v") {
       const std::string name = value("NAME VALUE");
       vars[name] = value("a VALUE after NAME");
     } else if (!a.empty() && a[0] == '-') {

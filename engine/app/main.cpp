@@ -51,7 +51,8 @@ run        executes the case file CASE (LAMMPS style: one command per line, '#' 
   --out DIR, -o DIR
                   output directory (default: out/<case name>); created if missing; one run
                   at a time may write in it (DIR/.polydem.lock)
-  -var NAME VALUE sets ${NAME}; wins over the case file's 'variable' lines (repeatable)
+  -var NAME VALUE, -v NAME VALUE
+                  sets ${NAME}; wins over the case file's 'variable' lines (repeatable)
   --check         reads and checks the whole case, runs nothing
   --quiet, -q     no progress bar or log lines
   --checkpoint-every N
@@ -114,7 +115,7 @@ RunOptions parse_run(int argc, char** argv) {
       o.threads = static_cast<unsigned>(n);
     } else if (a == "--out" || a == "-o") {
       o.out_dir = value("a directory");
-    } else if (a == "-var" || a == "--var") {
+    } else if (a == "-var" || a == "--var" || a == "-v") {
       const std::string name = value("NAME VALUE");
       o.vars[name] = value("a VALUE after NAME");
     } else if (a == "--checkpoint-every") {

@@ -85,6 +85,9 @@ run 200
   EXPECT_EQ(std::count(final_csv.begin(), final_csv.end(), '\n'), 31);
   const std::string thermo = slurp(dir + "/out/thermo.csv");
   EXPECT_EQ(std::count(thermo.begin(), thermo.end(), '\n'), 1 + 5);  // header, steps 0..200 by 50
+  // -v, LAMMPS's short form of -var.
+  ASSERT_EQ(polydem("run " + c + " --out " + dir + "/short -v n 12 --quiet").status, 0);
+  EXPECT_NE(slurp(dir + "/short/summary.json").find("\"particles\": 12"), std::string::npos);
 }
 
 TEST(Cli, CaseErrorsNameFileLineAndWordAndExitOne) {
