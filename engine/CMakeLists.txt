@@ -36,6 +36,7 @@ add_library(polydem_engine SHARED
   io/checkpoint_directory.cpp
   io/output_lock.cpp
   io/result_table_csv.cpp
+  io/run_log.cpp
   export/model_export.cpp
   core/simd_check.cpp
 )

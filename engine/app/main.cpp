@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <sstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -16,12 +18,15 @@
 #include "core/state_stream.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_directory.hpp"
+#include "io/run_log.hpp"
 #include "io/run_report.hpp"
 #include "plugin_listing.hpp"
 #include "progress.hpp"
 #include "share_passes_option.hpp"
 #include "sim/case_run.hpp"
 #include "sim/stage_table.hpp"
+
+#define POLYDEM_VERSION_TEXT "0.1.0 (vector instructions: " POLYDEM_SIMD_NAME ")"
 
 namespace polydem {
 namespace {
@@ -156,19 +161,31 @@ RunOptions parse_run(int argc, char** argv) {
   return o;
 }
 
-// The command line that goes on from the last checkpoint: this one with --resume.
-std::string resume_command(int argc, char** argv) {
+// The command line as one line of text, quoted where a shell would need it.
+std::string command_line(int argc, char** argv) {
   std::string line;
-  bool has_resume = false;
   for (int k = 0; k < argc; ++k) {
     const std::string a = argv[k];
-    has_resume = has_resume || a == "--resume";
     const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=,:+@") == std::string::npos;
     std::string quoted = "'";
     for (char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     line += (k ? " " : "") + (plain ? a : quoted + "'");
   }
-  return has_resume ? line : line + " --resume";
+  return line;
+}
+
+// The command line that goes on from the last checkpoint: this one with --resume.
+std::string resume_command(int argc, char** argv) {
+  for (int k = 0; k < argc; ++k)
+    if (argv[k] == std::string("--resume")) return command_line(argc, argv);
+  return command_line(argc, argv) + " --resume";
+}
+
+std::string local_time_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[64];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S %Z", std::localtime(&now));
+  return text;
 }
 
 int run_command(int argc, char** argv) {
@@ -182,8 +199,9 @@ int run_command(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return 1;
   }
-  for (const auto& w : registry.take_warnings()) std::cerr << "polydem: warning: " << w << "\n";
-  for (const auto& w : script.warnings) std::cerr << "polydem: warning: " << w << "\n";
+  std::vector<std::string> warnings = registry.take_warnings();
+  warnings.insert(warnings.end(), script.warnings.begin(), script.warnings.end());
+  for (const auto& w : warnings) std::cerr << "polydem: warning: " << w << "\n";
   if (script.not_runnable) {
     std::cerr << script.not_runnable->what() << "\n";
     return 1;
@@ -210,17 +228,41 @@ int run_command(int argc, char** argv) {
     return 1;
   }
   Simulation& sim = run->sim();
-  if (const std::size_t stale = run->stale_checkpoints_removed(); stale > 0 && !o.quiet)
-    std::cerr << "polydem: removed " << stale << " checkpoint" << (stale > 1 ? "s" : "") << " of an earlier run from "
-              << run->checkpoints().path() << "/ (this run starts over)\n";
+  // From here on every message goes to log.polydem as well; `quiet` keeps notes off the screen.
+  RunLog log(o.out_dir, o.resume);
   ProgressMonitor progress(o.quiet);
-  if (!o.quiet) {
-    std::cerr << "polydem: " << o.case_path << ", " << run->script().total_steps() << " steps on " << o.threads
-              << " thread" << (o.threads > 1 ? "s" : "") << ", output in " << o.out_dir << "/\n";
-    if (sim.checkpoint_every > 0)
-      std::cerr << "polydem: a checkpoint every " << sim.checkpoint_every << " steps in " << run->checkpoints().path() << "/\n";
-    if (o.resume) std::cerr << "polydem: resuming from " << run->resumed_from() << " (step " << run->resumed_from_step() << ")\n";
-  }
+  auto note = [&](const std::string& m) {
+    log.line(m);
+    if (!o.quiet) std::cerr << m << "\n";
+  };
+  auto alarm = [&](const std::string& m) {  // warnings and errors: on the screen even when quiet
+    progress.end();
+    log.line(m);
+    std::cerr << m << "\n";
+  };
+  log.line("polydem " + std::string(POLYDEM_VERSION_TEXT) + ", " + local_time_now() + ": " + command_line(argc, argv));
+  for (const auto& w : warnings) log.line("polydem: warning: " + w);
+  sim.warn = [&](const std::string& m) { alarm("polydem: warning: " + m); };
+  sim.inform = [&](const std::string& m) { note("polydem: " + m); };
+  sim.world().log = [&](const std::string& line, bool screen) {
+    log.line(line);
+    if (screen) {
+      progress.end();
+      std::cout << line << std::endl;
+    }
+  };
+  if (const std::size_t stale = run->stale_checkpoints_removed(); stale > 0)
+    note("polydem: removed " + std::to_string(stale) + " checkpoint" + (stale > 1 ? "s" : "") + " of an earlier run from " +
+         run->checkpoints().path() + "/ (this run starts over)");
+  note("polydem: " + o.case_path + ", " + std::to_string(run->script().total_steps()) + " steps on " +
+       std::to_string(o.threads) + " thread" + (o.threads > 1 ? "s" : "") + ", output in " + o.out_dir + "/");
+  if (sim.checkpoint_every > 0)
+    note("polydem: a checkpoint every " + std::to_string(sim.checkpoint_every) + " steps in " + run->checkpoints().path() + "/");
+  if (o.resume)
+    note("polydem: resuming from " + run->resumed_from() + " (step " + std::to_string(run->resumed_from_step()) + ")");
+  // The input as executed: every command with its variables substituted (LAMMPS echoes it).
+  for (const auto& [name, value] : run->script().variables) log.line("variable " + name + " " + value);
+  for (const Command& c : run->script().commands) log.line(std::to_string(c.where.line) + ": " + c.text);
   watch_stop_signals();
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
@@ -229,14 +271,12 @@ int run_command(int argc, char** argv) {
     run->run_script(&progress);
     run->finish_observers();
   } catch (const CaseError& e) {  // a command that failed as it ran: it names its line itself
-    progress.end();
     error = e.what();
-    std::cerr << error << "\n";
+    alarm(error);
     status = 1;
   } catch (const std::exception& e) {
-    progress.end();
     error = e.what();
-    std::cerr << "polydem: error: " << error << "\n";
+    alarm("polydem: error: " + error);
     status = 1;
   }
   progress.end();
@@ -244,30 +284,34 @@ int run_command(int argc, char** argv) {
   try {
     run->write_results(wall, error);
   } catch (const std::exception& e) {
-    std::cerr << "polydem: error: " << e.what() << "\n";
+    alarm(std::string("polydem: error: ") + e.what());
     return 1;
   }
-  if (!o.quiet && sim.steps_run() > 0) {  // a run that never stepped has no stage times to show
-    print_stage_table(std::cerr, sim.timers(), o.threads, wall);
-    print_sharing(std::cerr, sim.sharing());
+  if (sim.steps_run() > 0) {  // a run that never stepped has no stage times to show
+    std::ostringstream table;
+    print_stage_table(table, sim.timers(), o.threads, wall);
+    print_sharing(table, sim.sharing());
+    log.text(table.str());
+    if (!o.quiet) std::cerr << table.str();
   }
   if (sim.interrupted()) {
-    std::cerr << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
-              << sim.world().time << " s); all outputs in " << o.out_dir
-              << "/ are complete for that step.\n";
+    std::ostringstream m;
+    m << "polydem: stopped by signal " << stop_signal() << " after step " << sim.world().step << " (t = "
+      << sim.world().time << " s); all outputs in " << o.out_dir << "/ are complete for that step.";
+    alarm(m.str());
     if (!run->last_checkpoint().empty())
-      std::cerr << "polydem: checkpoint " << run->last_checkpoint() << " written; to go on:\n  " << resume_command(argc, argv)
-                << "\n";
+      alarm("polydem: checkpoint " + run->last_checkpoint() + " written; to go on:\n  " + resume_command(argc, argv));
     return kExitInterrupted;
   }
-  if (status == 0 && !o.quiet)
-    std::cerr << "polydem: done: " << sim.world().bodies.mobile_count() << " particles, " << sim.steps_run()
-              << " steps"
-              << (o.resume ? " (" + std::to_string(sim.world().step - run->resumed_from_step()) +
-                                 " of them after resuming at step " + std::to_string(run->resumed_from_step()) + ")"
-                           : std::string())
-              << " in " << std::setprecision(3) << wall << " s; state hash "
-              << hash_text(state_hash(sim.world().bodies)) << "\n";
+  if (status == 0) {
+    std::ostringstream m;
+    m << "polydem: done: " << sim.world().bodies.mobile_count() << " particles, " << sim.steps_run() << " steps"
+      << (o.resume ? " (" + std::to_string(sim.world().step - run->resumed_from_step()) +
+                         " of them after resuming at step " + std::to_string(run->resumed_from_step()) + ")"
+                   : std::string())
+      << " in " << std::setprecision(3) << wall << " s; state hash " << hash_text(state_hash(sim.world().bodies));
+    note(m.str());
+  }
   return status;
 }
 
@@ -307,7 +351,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::cout << "polydem 0.1.0 (vector instructions: " POLYDEM_SIMD_NAME ")\n";
+    std::cout << "polydem " POLYDEM_VERSION_TEXT "\n";
     return 0;
   }
   if (command == "run") return run_command(argc, argv);

@@ -383,7 +383,8 @@ class Reader {
       std::istringstream parts(name);
       for (std::string part; std::getline(parts, part, '/');)
         if (part == "..") fail(at, "file '" + name + "': '..' would write outside the output directory (--out)");
-      static const char* const kRunFiles[] = {"summary.json", "final.csv", "failed_state.csv", "checkpoint"};
+      static const char* const kRunFiles[] = {"summary.json", "final.csv", "failed_state.csv", "checkpoint", "log.polydem",
+                                              ".polydem.lock"};
       for (const char* own : kRunFiles)
         if (name == own) fail(at, "file '" + name + "' is written by every run itself: choose another name");
       const auto [it, fresh] = files_.emplace(name, line_no_);

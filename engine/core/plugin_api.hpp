@@ -12,7 +12,7 @@ namespace polydem {
 
 // Bump whenever a stage interface, World, ParticleStore, ContactTable or PluginInfo changes
 // layout; docs/plugin_abi.md says what each version changed.
-inline constexpr int kPluginAbiVersion = 11;
+inline constexpr int kPluginAbiVersion = 12;
 
 extern "C" {
 struct PluginLibrary {

@@ -1,6 +1,7 @@
 #pragma once
 // The mutable state of one simulation: bodies, their shapes, the contact table and the clock.
 // Every stage reads and writes the world; none keeps a private copy of particle state.
+#include <functional>
 #include <string>
 
 #include "contact_table.hpp"
@@ -25,6 +26,10 @@ struct World {
   bool setup_pass = false;
   // The active force law, for observers that report the energy stored in contacts.
   const class ForceLaw* force_law = nullptr;
+  // Where a stage writes a line for the run's log (log.polydem: thermo's rows); with `screen`,
+  // the line is for the terminal as well. Empty where there is no log (tests, tools): a stage
+  // then prints a screen line itself.
+  std::function<void(const std::string& line, bool screen)> log;
 
   // Removes bodies (particles that left the domain, say) from the store and the contact table.
   // Stages that keep per-body state notice through ParticleStore::renumber_version(), as they

@@ -90,6 +90,41 @@ run 200
   EXPECT_NE(slurp(dir + "/short/summary.json").find("\"particles\": 12"), std::string::npos);
 }
 
+// LAMMPS's habits: a log of the run in OUT/log.polydem, and thermo's rows on the terminal when
+// the case asks (`screen yes`), in columns, under their names.
+TEST(Cli, LogsTheRunAndPrintsThermoWhenAsked) {
+  const std::string dir = test::temp_dir("cli-log");
+  const std::string c = write_case(dir, R"(variable n 20
+timestep 1e-4
+gravity 0 -9.81
+boundary box xlo 0 xhi 0.2 ylo 0 yhi 0.3
+source fill_region xlo 0 xhi 0.2 ylo 0 yhi 0.2 count ${n} radii 0.005 seed 2
+output thermo every 50 screen yes
+run 200
+)");
+  Result r = polydem("run " + c + " --threads 1 --out " + dir + "/out -v n 12 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // The screen: the header once, then steps 0, 50, ..., 200, each with its particle count.
+  EXPECT_EQ(r.output.find("Step"), r.output.rfind("Step")) << r.output;
+  EXPECT_NE(r.output.find("Particles"), std::string::npos) << r.output;
+  for (const char* row : {"         0 ", "        50 ", "       200 "}) EXPECT_NE(r.output.find(row), std::string::npos) << row;
+  EXPECT_EQ(r.output.find("done:"), std::string::npos) << "--quiet keeps the notes off the screen";
+  const std::string log = slurp(dir + "/out/log.polydem");
+  for (const std::string& line : {std::string(" run ") + c, std::string("-v n 12"), std::string("variable n 12"),
+                                  std::string("5: source fill_region xlo 0 xhi 0.2 ylo 0 yhi 0.2 count 12"),
+                                  std::string("7: run 200"), std::string("TotEng"), std::string("       200 "),
+                                  std::string("polydem: done: 12 particles, 200 steps"), std::string("Amdahl")})
+    EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
+  // Without `screen yes` the rows are in the log only.
+  std::string text = slurp(c);
+  text.erase(text.find(" screen yes"), 11);
+  std::ofstream(c) << text;
+  r = polydem("run " + c + " --threads 1 --out " + dir + "/quiet --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("Step"), std::string::npos) << r.output;
+  EXPECT_NE(slurp(dir + "/quiet/log.polydem").find("TotEng"), std::string::npos);
+}
+
 TEST(Cli, CaseErrorsNameFileLineAndWordAndExitOne) {
   const std::string dir = test::temp_dir("cli-err");
   const std::string c = write_case(dir, "timestep 1e-4\n\nforce hook kn 1e5\nrun 10\n");

@@ -148,6 +148,7 @@ TEST_F(CaseReader, TwoOutputsWritingOneFileAreRefusedNamingBothLines) {
   expect_error("output particles_csv\noutput particles_csv file more\n", 2, 27, "more",
                {"file 'outlines.csv' is written by line 1 too"});
   expect_error("output contacts_csv file summary.json\n", 1, 26, "summary.json", {"written by every run itself"});
+  expect_error("output contacts_csv file log.polydem\n", 1, 26, "log.polydem", {"written by every run itself"});
   read("output thermo\noutput thermo file thermo_b.csv\noutput vtk\noutput particles_csv\n");  // distinct: fine
 }
 

@@ -1,5 +1,7 @@
 #include "thermo.hpp"
 
+#include <cstdio>
+#include <iostream>
 #include <sstream>
 
 #include "core/world.hpp"
@@ -25,10 +27,11 @@ EnergyBudget energy_budget(const World& w) {
   return e;
 }
 
-ThermoOutput::ThermoOutput(long long every, const std::string& file)
+ThermoOutput::ThermoOutput(long long every, const std::string& file, bool screen)
     : every_(every),
       csv_(file, "step,time,particles,contacts,kinetic_energy,rotational_energy,gravitational_energy,"
-                 "contact_energy,total_energy") {}
+                 "contact_energy,total_energy"),
+      screen_(screen) {}
 
 void ThermoOutput::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
 
@@ -42,6 +45,22 @@ void ThermoOutput::observe(const World& w) {
       << exact(e.kinetic) << ',' << exact(e.rotational) << ',' << exact(e.gravitational) << ','
       << exact(e.contact) << ',' << exact(e.total());
   csv_.write(w.output_dir, row.str());
+  if (!w.log && !screen_) return;
+  auto send = [&](const std::string& line) {
+    if (w.log) w.log(line, screen_);
+    else std::cout << line << std::endl;
+  };
+  char line[256];
+  if (!header_sent_) {
+    header_sent_ = true;
+    std::snprintf(line, sizeof line, "%10s %12s %9s %9s %12s %12s %12s %12s %12s", "Step", "Time", "Particles",
+                  "Contacts", "KinEng", "RotEng", "PotEng", "ContactEng", "TotEng");
+    send(line);
+  }
+  std::snprintf(line, sizeof line, "%10lld %12.6g %9zu %9zu %12.6g %12.6g %12.6g %12.6g %12.6g",
+                static_cast<long long>(w.step), w.time, w.bodies.mobile_count(), touching, e.kinetic, e.rotational,
+                e.gravitational, e.contact, e.total());
+  send(line);
 }
 
 }  // namespace polydem

@@ -1,7 +1,8 @@
 #pragma once
 // output thermo: one row of global quantities every `every` steps into thermo.csv, like LAMMPS's
 // thermo output: particle and contact counts and the energy budget (kinetic, rotational,
-// gravitational, stored in contact springs, and their total).
+// gravitational, stored in contact springs, and their total). The same row, in columns, goes to
+// the run's log (log.polydem) and, with `screen yes`, to the terminal, as LAMMPS prints it.
 #include "core/stages.hpp"
 #include "io/csv_series.hpp"
 
@@ -18,7 +19,7 @@ EnergyBudget body_energy(const World& world);
 
 class ThermoOutput final : public Output {
  public:
-  ThermoOutput(long long every, const std::string& file);
+  ThermoOutput(long long every, const std::string& file, bool screen = false);
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return step % every_ == 0; }
   void finish(const World&) override {}
@@ -29,6 +30,8 @@ class ThermoOutput final : public Output {
  private:
   long long every_;
   CsvSeries csv_;
+  bool screen_;
+  bool header_sent_ = false;  // the columns' names go before the first row of the log and screen
 };
 
 }  // namespace polydem
