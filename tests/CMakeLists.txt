@@ -116,6 +116,9 @@ add_test(NAME Validation.DipWhereTiny
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/dip_where_tiny)
 set_tests_properties(Validation.DipTiny Validation.DipWhereTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
+# Issue 30's clumps: a convex polygon as overlapping discs for the peers, against references the
+# test computes (closed-form medial axes, Monte-Carlo areas, brute-force distances); a few seconds.
+add_test(NAME Validation.ClumpGeometry COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_clumps.py)
 # The validation's copy of polydem for its long runs loads nothing from build/ (a few seconds).
 add_test(NAME Validation.FrozenBinary COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_freeze_polydem.py)
 set_tests_properties(Validation.FrozenBinary PROPERTIES ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>")
