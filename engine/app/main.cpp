@@ -244,6 +244,11 @@ int run_command(int argc, char** argv) {
   for (const auto& w : warnings) log.line("polydem: warning: " + w);
   sim.warn = [&](const std::string& m) { alarm("polydem: warning: " + m); };
   sim.inform = [&](const std::string& m) { note("polydem: " + m); };
+  sim.print = [&](const std::string& text) {  // the case's `print` lines: asked for, so shown even when quiet
+    progress.end();
+    log.line(text);
+    std::cout << text << std::endl;
+  };
   sim.world().log = [&](const std::string& line, bool screen) {
     log.line(line);
     if (screen) {

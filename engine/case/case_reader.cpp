@@ -36,8 +36,8 @@ bool valid_variable_name(const std::string& name) {
 constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 const char* const kCommandList =
-    "variable, timestep, gravity, plugin, run, checkpoint, sort, broadphase, narrowphase, force, integrator, source, "
-    "boundary, probe, output";
+    "variable, timestep, gravity, plugin, include, print, run, checkpoint, sort, broadphase, narrowphase, force, "
+    "integrator, source, boundary, probe, output";
 
 class Reader {
  public:
@@ -47,15 +47,7 @@ class Reader {
   }
 
   CaseScript read(std::istream& in) {
-    std::string raw;
-    while (std::getline(in, raw)) {
-      ++line_no_;
-      line_text_ = raw;
-      if (!raw.empty() && raw.back() == '\r') line_text_.pop_back();
-      // A byte-order mark, as some editors save UTF-8: not part of the first command's name.
-      if (line_no_ == 1 && line_text_.rfind("\xEF\xBB\xBF", 0) == 0) line_text_.erase(0, 3);
-      read_line();
-    }
+    read_lines(in);
     for (const auto& [k, v] : cli_)
       if (!script_.variables.count(k)) script_.variables[k] = v;
     std::string declared;
@@ -89,6 +81,47 @@ class Reader {
                                    std::to_string(script_.commands[last_run].where.line) +
                                    "): it samples no step, so its file will hold no data; move it before the 'run'");
     }
+  }
+
+  void read_lines(std::istream& in) {
+    std::string raw;
+    while (std::getline(in, raw)) {
+      ++line_no_;
+      line_text_ = raw;
+      if (!raw.empty() && raw.back() == '\r') line_text_.pop_back();
+      // A byte-order mark, as some editors save UTF-8: not part of the first command's name.
+      if (line_no_ == 1 && line_text_.rfind("\xEF\xBB\xBF", 0) == 0) line_text_.erase(0, 3);
+      read_line();
+    }
+  }
+
+  // `include PATH`: PATH's lines, read here as if they stood in this file, each error and command
+  // located at PATH's line. A file that includes itself, directly or not, is refused.
+  void include(const Word& word) {
+    std::string path = word.text;
+    if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path)) path = base_dir_ + "/" + path;
+    struct stat st;
+    std::ifstream in(path);
+    if (!in || stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+      fail(&word, !exists(path) ? "include: no such file '" + word.text + "' (from here or from " + base_dir_ + "/)"
+                                : "include: '" + word.text + "' is not a regular readable file");
+    if (including_.size() >= 16) fail(&word, "include: nested 16 deep; does a file include itself?");
+    const std::string identity = std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+    for (const std::string& open : including_)
+      if (open == identity) fail(&word, "include: '" + word.text + "' is already being read (it includes itself)");
+    including_.push_back(identity);
+    const std::string name = name_, text = line_text_, dir = base_dir_;
+    const int line = line_no_;
+    const std::size_t slash = path.find_last_of('/');
+    name_ = path;
+    base_dir_ = slash == std::string::npos ? "." : path.substr(0, slash);
+    line_no_ = 0;
+    read_lines(in);
+    name_ = name;
+    base_dir_ = dir;
+    line_no_ = line;
+    line_text_ = text;
+    including_.pop_back();
   }
 
   CaseLocation at(const Word* w) const {
@@ -261,6 +294,16 @@ class Reader {
       script_.commands.push_back(std::move(c));
       return;
     }
+    if (cmd == "include") {
+      expect_count(words, 2, "include PATH");
+      return include(words[1]);
+    }
+    if (cmd == "print") {
+      Command c = make(CommandType::Print, words[0]);
+      for (std::size_t k = 1; k < words.size(); ++k) c.message += (k > 1 ? " " : "") + words[k].text;
+      script_.commands.push_back(std::move(c));
+      return;
+    }
     if (cmd == "checkpoint") {
       script_.checkpoint_every = every_steps(words, "checkpoint every N (steps; 0: never)");
       return;
@@ -416,6 +459,7 @@ class Reader {
   double expected_particles_ = 0;
   std::map<std::string, int> files_;  // every observer's file -> the line that writes it
   std::optional<CaseLocation> polygon_source_;  // the first source that makes polygons
+  std::vector<std::string> including_;  // the files being read by include, as device:inode
   std::string force_name_;  // the last force line's law, and its line (0: none, the default)
   int force_line_ = 0;
   bool force_handles_polygons_ = false;

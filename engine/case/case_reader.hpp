@@ -8,6 +8,9 @@
 //   variable NAME VALUE          timestep DT            gravity GX GY
 //   plugin load PATH             run N [until settled [tolerance R] [hold T]]
 //   checkpoint every N           (a setting of the whole run; see CaseScript)
+//   include PATH                 reads PATH's lines here (a relative PATH from this file's folder
+//                                when not found from the current one); errors name PATH's line
+//   print TEXT...                prints TEXT (variables substituted) when the run comes to it
 //   broadphase|narrowphase|force|integrator NAME [key value]...   (one of each; a new line replaces)
 //   source|boundary|probe|output NAME [key value]...              (any number)
 //

@@ -14,12 +14,13 @@
 
 namespace polydem {
 
-enum class CommandType { Timestep, Gravity, Sort, Stage, Run };
+enum class CommandType { Timestep, Gravity, Sort, Stage, Run, Print };
 
 struct Command {
   CommandType type = CommandType::Run;
   CaseLocation where;
   std::string text;            // the line's words after substitution, one blank apart
+  std::string message;         // Print: the words after 'print'
   double timestep = 0;         // Timestep
   Vec2 gravity{0, 0};          // Gravity
   long long sort_every = 0;    // Sort: reorder the bodies in space every this many steps

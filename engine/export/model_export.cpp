@@ -64,6 +64,7 @@ std::size_t export_model(CaseScript& script, Simulation& sim, const ExportOption
   std::optional<double> dt;
   const Command* first_run = nullptr;
   for (Command& c : script.commands) {
+    if (c.type == CommandType::Print) continue;  // says something, changes nothing
     if (c.type == CommandType::Run) {
       if (dt && *dt != sim.world().dt)
         throw ExportError(where(c) + "the time step changes between runs; the model has one time step");

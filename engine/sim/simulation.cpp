@@ -30,6 +30,7 @@ Simulation::Simulation(const Registry& registry, TaskSystem& tasks) : registry_(
   timers_.attach(&tasks_);
   warn = [](const std::string& message) { std::cerr << "polydem: warning: " << message << "\n"; };
   inform = [](const std::string& message) { std::cerr << "polydem: " << message << "\n"; };
+  print = [](const std::string& text) { std::cout << text << std::endl; };
 }
 
 Simulation::~Simulation() = default;
@@ -119,6 +120,7 @@ void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor)
         throw CaseError(c.where, std::string(describe(c.plugin->kind)) + " '" + c.plugin->name + "': " + e.what());
       }
       break;
+    case CommandType::Print: print(c.message); break;
     case CommandType::Run: {
       SettleRule rule{c.settle_tolerance, c.settle_hold};
       run(c.steps, total_steps, monitor, c.until_settled ? &rule : nullptr);

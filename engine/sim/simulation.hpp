@@ -118,8 +118,8 @@ class Simulation {
   void restore(CaseScript& script, StateReader& state);
   void go_on(CaseScript& script, RunMonitor* monitor);
 
-  // Where warnings and notes go (stderr by default).
-  std::function<void(const std::string&)> warn, inform;
+  // Where warnings and notes go (stderr by default), and the case's `print` lines (stdout).
+  std::function<void(const std::string&)> warn, inform, print;
 
   // With more than one worker: run each step shared or on one thread, whichever has been
   // faster (SharingPolicy; `polydem run --share-passes auto`). Off by default, so that tests

@@ -100,6 +100,7 @@ gravity 0 -9.81
 boundary box xlo 0 xhi 0.2 ylo 0 yhi 0.3
 source fill_region xlo 0 xhi 0.2 ylo 0 yhi 0.2 count ${n} radii 0.005 seed 2
 output thermo every 50 screen yes
+print poured ${n} discs
 run 200
 )");
   Result r = polydem("run " + c + " --threads 1 --out " + dir + "/out -v n 12 --quiet");
@@ -109,10 +110,11 @@ run 200
   EXPECT_NE(r.output.find("Particles"), std::string::npos) << r.output;
   for (const char* row : {"         0 ", "        50 ", "       200 "}) EXPECT_NE(r.output.find(row), std::string::npos) << row;
   EXPECT_EQ(r.output.find("done:"), std::string::npos) << "--quiet keeps the notes off the screen";
+  EXPECT_NE(r.output.find("poured 12 discs"), std::string::npos) << "print is shown, quiet or not";
   const std::string log = slurp(dir + "/out/log.polydem");
   for (const std::string& line : {std::string(" run ") + c, std::string("-v n 12"), std::string("variable n 12"),
                                   std::string("5: source fill_region xlo 0 xhi 0.2 ylo 0 yhi 0.2 count 12"),
-                                  std::string("7: run 200"), std::string("TotEng"), std::string("       200 "),
+                                  std::string("8: run 200"), std::string("poured 12 discs"), std::string("TotEng"), std::string("       200 "),
                                   std::string("polydem: done: 12 particles, 200 steps"), std::string("Amdahl")})
     EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
   // Without `screen yes` the rows are in the log only.

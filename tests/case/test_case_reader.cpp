@@ -83,6 +83,45 @@ TEST_F(CaseReader, AVarThatNoLineUsesIsWarned) {
   EXPECT_TRUE(read("variable half 1\ntimestep 1e-5\nrun 1\n", {{"half", "2"}}).warnings.empty());
 }
 
+// include PATH: the file's lines as if they stood there, found beside the including file, each
+// error at the included file's line; a file that includes itself is refused, not followed.
+TEST_F(CaseReader, IncludeReadsAnotherFileInPlace) {
+  const std::string dir = test::temp_dir("include");
+  std::ofstream(dir + "/walls.inc") << "# the box\nboundary box xlo 0 xhi 1 ylo 0 yhi 1\ngravity 0 ${g}\n";
+  std::ofstream(dir + "/bad.inc") << "timestep 1e-5\nforce hook\n";
+  std::ofstream(dir + "/loop.inc") << "include loop.inc\n";
+  std::ofstream(dir + "/main.case") << "variable g -9.81\ntimestep 1e-5\ninclude walls.inc\nprint g is ${g}\nrun 10\n";
+  Registry r;
+  register_builtin_plugins(r);
+  const CaseScript s = read_case_file(dir + "/main.case", {}, r);
+  ASSERT_EQ(s.commands.size(), 5u);  // timestep, boundary, gravity, print, run
+  EXPECT_EQ(s.commands[1].where.file, dir + "/walls.inc");
+  EXPECT_EQ(s.commands[1].where.line, 2);
+  EXPECT_EQ(s.commands[2].gravity, Vec2(0, -9.81));
+  EXPECT_EQ(s.commands[3].type, CommandType::Print);
+  EXPECT_EQ(s.commands[3].message, "g is -9.81");
+  EXPECT_EQ(s.commands[4].where.file, dir + "/main.case");
+  EXPECT_EQ(s.commands[4].where.line, 5);
+  try {
+    std::ofstream(dir + "/main.case") << "include bad.inc\nrun 1\n";
+    read_case_file(dir + "/main.case", {}, r);
+    ADD_FAILURE() << "an error in the included file";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.where().file, dir + "/bad.inc");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().word, "hook");
+  }
+  try {
+    read("include " + dir + "/loop.inc\n");
+    ADD_FAILURE() << "a file that includes itself";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.where().file, dir + "/loop.inc");  // where it includes itself again
+    EXPECT_EQ(e.where().word, "loop.inc");
+    EXPECT_TRUE(contains(e.message(), "already being read")) << e.message();
+  }
+  expect_error("include nowhere.inc\n", 1, 9, "nowhere.inc", {"no such file 'nowhere.inc'"});
+}
+
 TEST_F(CaseReader, AProbeAfterTheLastRunIsWarned) {
   const CaseScript late = read("timestep 1e-5\nrun 10\nprobe wall_force every 5\noutput particles_csv\n");
   ASSERT_EQ(late.warnings.size(), 1u);  // the output writes the final state at the end: fine there
@@ -116,7 +155,7 @@ TEST_F(CaseReader, SortTakesEveryAndAStepCount) {
 
 TEST_F(CaseReader, UnknownCommandListsCommands) {
   const CaseError e = expect_error("timestep 1e-5\n  frobnicate 3\n", 2, 3, "frobnicate",
-                                   {"unknown command 'frobnicate'", "variable, timestep, gravity, plugin, run",
+                                   {"unknown command 'frobnicate'", "variable, timestep, gravity, plugin, include, print, run",
                                     "broadphase", "narrowphase", "force", "integrator", "source", "boundary",
                                     "probe", "output"});
   EXPECT_EQ(e.where().line_text, "  frobnicate 3");
