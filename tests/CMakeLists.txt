@@ -119,6 +119,13 @@ set_tests_properties(Validation.DipTiny Validation.DipWhereTiny PROPERTIES
 # Issue 30's clumps: a convex polygon as overlapping discs for the peers, against references the
 # test computes (closed-form medial axes, Monte-Carlo areas, brute-force distances); a few seconds.
 add_test(NAME Validation.ClumpGeometry COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_clumps.py)
+# Issue 30's clumps in the peers: 20 heptagons exported as rigid clumps of 12 discs, poured by
+# LAMMPS (fix rigid/small) and YADE (clumps) until at rest, checked against the model (count,
+# plane, mass and inertia, the floor carrying the weight). About 15 s each.
+add_test(NAME Validation.LammpsClumps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_lammps_clumps.py)
+add_test(NAME Validation.YadeClumps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_yade_clumps.py)
+set_tests_properties(Validation.LammpsClumps Validation.YadeClumps PROPERTIES
+  ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 600 LABELS validation)
 # The validation's copy of polydem for its long runs loads nothing from build/ (a few seconds).
 add_test(NAME Validation.FrozenBinary COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_freeze_polydem.py)
 set_tests_properties(Validation.FrozenBinary PROPERTIES ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>")

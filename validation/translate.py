@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The back end of `polydem export --to CODE`: model.json -> that code's deck, in one directory.
 
-    translate.py --to lammps|liggghts|yade [--processes P] MODEL.json DIR
+    translate.py --to lammps|liggghts|yade [--processes P] [--polygons disc|body|clump [--spheres N]] MODEL.json DIR
 
 Prints the command that runs the deck (from DIR). The translators live in translators/CODE.py;
 validation/run uses the same functions, so what a user exports is what the suites validate.
@@ -20,15 +20,25 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--to", required=True, choices=["lammps", "liggghts", "yade"])
     parser.add_argument("--processes", type=int, default=1, help="MPI ranks (LAMMPS, LIGGGHTS) or threads (YADE)")
-    parser.add_argument("--polygons", choices=["disc", "body"], default="disc",
-                        help="LAMMPS only: polygons as equal-area discs, or as body/rounded/polygon")
+    parser.add_argument("--polygons", choices=["disc", "body", "clump"], default="disc",
+                        help="polygons as equal-area discs (every code), body/rounded/polygon (LAMMPS), or rigid "
+                             "clumps of --spheres discs (LAMMPS, YADE)")
+    parser.add_argument("--spheres", type=int, default=12, help="discs per clump (--polygons clump)")
     parser.add_argument("model")
     parser.add_argument("dir")
     args = parser.parse_args()
     model = json.loads(pathlib.Path(args.model).read_text())
     if model.get("format") != "polydem-model" or model.get("version") != 1:
         sys.exit(f"translate.py: {args.model} is not a polydem model, version 1")
-    extra = {"polygons": args.polygons} if args.to == "lammps" and args.polygons != "disc" else {}
+    if args.polygons == "body" and args.to != "lammps":
+        sys.exit("translate.py: --polygons body is LAMMPS's")
+    if args.polygons == "clump" and args.to not in ("lammps", "yade"):
+        sys.exit("translate.py: --polygons clump is written for LAMMPS and YADE")
+    extra = {}
+    if args.polygons != "disc":
+        extra["polygons"] = args.polygons
+    if args.polygons == "clump":
+        extra["spheres"] = args.spheres
     argv = load(args.to).write_deck(model, pathlib.Path(args.dir), args.processes, **extra)
     print(f"{args.to} deck written to {args.dir}/; run it with:\n  cd {shlex.quote(args.dir)} && "
           + " ".join(shlex.quote(a) for a in argv))

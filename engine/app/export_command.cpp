@@ -28,14 +28,18 @@ namespace polydem {
 namespace {
 
 const char* const kExportUsage = R"(usage: polydem export --to FORMAT CASE DIR [-var NAME VALUE]... [--processes P]
-                      [--sample-every K]
+                      [--sample-every K] [--polygons disc|body|clump [--spheres N]]
 
 Resolves CASE without running it (every particle it will hold, its walls, contact law, time
 step and gravity) and writes DIR/model.json (validation/MODEL.md). FORMAT json stops there;
 lammps, liggghts and yade also write that code's deck into DIR and print the command that runs
 it (mpirun -np P for LAMMPS and LIGGGHTS, P threads for YADE). A case exports when its force
 law is 'hooke ... damping GAMMA_N', its walls are 'box' (and 'drain'), and its sources are
-fill_region, particle or point_source; polygons become discs of equal area for the disc codes.
+fill_region, particle or point_source.
+  --polygons disc   polygons become discs of equal area (default; every code)
+  --polygons body   LAMMPS: body/rounded/polygon, LAMMPS's own polygons (another contact law)
+  --polygons clump  LAMMPS and YADE: each polygon a rigid clump of --spheres N discs (default 12)
+                    inside its outline, with its exact mass, centroid and inertia
   --processes P     MPI ranks or threads the deck is written for (default 1)
   --sample-every K  every code writes every particle's state every K steps (default: end only)
   -var NAME VALUE   as for 'run' (or -v NAME VALUE)
@@ -78,7 +82,8 @@ int export_command(int argc, char** argv) {
   std::string format, case_path, dir;
   Variables vars;
   ExportOptions options;
-  long long processes = 1;
+  long long processes = 1, spheres = 12;
+  std::string polygons = "disc";
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&](const char* what) -> std::string {
@@ -92,6 +97,12 @@ int export_command(int argc, char** argv) {
       format = value("a format");
     } else if (a == "--processes" || a == "-np") {
       processes = whole_number(a, value("a count"), 1);
+    } else if (a == "--polygons") {
+      polygons = value("disc, body or clump");
+      if (polygons != "disc" && polygons != "body" && polygons != "clump")
+        export_usage("--polygons expects disc, body or clump, got '" + polygons + "'");
+    } else if (a == "--spheres") {
+      spheres = whole_number(a, value("a count"), 2);
     } else if (a == "--sample-every") {
       options.sample_every = whole_number(a, value("a step count"), 0);
     } else if (a == "-var" || a == "--var" || a == "-v") {
@@ -111,6 +122,9 @@ int export_command(int argc, char** argv) {
   if (format != "json" && format != "lammps" && format != "liggghts" && format != "yade")
     export_usage("unknown format '" + format + "'; formats are json, lammps, liggghts, yade");
   if (case_path.empty() || dir.empty()) export_usage("needs CASE and DIR");
+  if (polygons == "body" && format != "lammps") export_usage("--polygons body is LAMMPS's (--to lammps)");
+  if (polygons == "clump" && format != "lammps" && format != "yade")
+    export_usage("--polygons clump is written for LAMMPS and YADE (--to lammps or --to yade)");
 
   Registry registry;
   register_builtin_plugins(registry);
@@ -135,7 +149,8 @@ int export_command(int argc, char** argv) {
   const std::string validation = env && *env ? env : std::string(POLYDEM_SOURCE_DIR) + "/validation";
   const std::string python = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
   const int status = run_program({python, validation + "/translate.py", "--to", format, "--processes",
-                                  std::to_string(processes), model_path, dir});
+                                  std::to_string(processes), "--polygons", polygons, "--spheres",
+                                  std::to_string(spheres), model_path, dir});
   if (status != 0) {
     std::cerr << "polydem export: the " << format << " translator (" << validation << "/translate.py) failed with status "
               << status << "\n";

@@ -122,6 +122,9 @@ body/rounded/polygon, fix nve/body, fix wall/body/polygon.  A much rougher mappi
   kept interpenetrating), and without static friction the pour is not at rest after 1.2 s
   (floor force 90% of the weight).  Not fit for quantitative comparison; discs are.
 
+Clumps (`polygons="clump"`, `spheres=N`, default 12): every particle a rigid body of discs
+(fix rigid/small); written and read by lammps_clumps.py, whose docstring says how and what differs.
+
 Output.  `dump` every output.sample_every steps (i_pid x y vx vy omegaz, %.17g), and at the
 end `write_dump` of the state and of the floor contacts.  read_results writes out/trajectory.csv
 (sorted by step then id, the last step always present), out/final.csv, out/floor.csv.
@@ -158,7 +161,8 @@ def _wall_side(wall: dict):
 
 
 def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
-               rolling_friction: float = 0.0, polygons: str = "disc") -> list[str]:
+               rolling_friction: float = 0.0, polygons: str = "disc",
+               spheres: int = 12) -> list[str]:
     directory = pathlib.Path(directory)
     if rolling_friction > 0.0:
         raise ValueError("lammps translator: rolling resistance is not supported "
@@ -167,6 +171,11 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     (directory / "out").mkdir(parents=True, exist_ok=True)
     if polygons == "body":
         return _write_body_deck(model, directory, processes)
+    if polygons == "clump":
+        if int(spheres) < 1:
+            raise ValueError("lammps translator: spheres must be >= 1")
+        from .lammps_clumps import write_clump_deck
+        return write_clump_deck(model, directory, processes, int(spheres))
     if polygons != "disc":
         raise ValueError(f"lammps translator: polygons={polygons!r} is not supported")
 
@@ -501,6 +510,9 @@ def read_results(directory: pathlib.Path) -> None:
         if key in meta:
             meta[key] = {int(k): v for k, v in meta[key].items()}
     body = meta.get("kind") == "body"
+    if meta.get("kind") == "clump":
+        from .lammps_clumps import read_clump_results
+        return read_clump_results(dd, out, meta)
 
     def state(cols, r):
         """(model id, [x, y, vx, vy, omega]) of one dump row."""

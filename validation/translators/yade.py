@@ -21,7 +21,53 @@ Particles. Every particle is a YADE Sphere of the model radius (polygons: the eq
   model mass, state.inertia = m r^2/2 on all three axes (the disc value; x and y rotations are
   blocked anyway). blockedDOFs = 'zXY': no z translation, no rotation about x or y, so discs move
   in the x-y plane and spin about z only. Initial velocity (vx, vy, 0), angular velocity
-  (0, 0, omega). The polygon angle/corners are not used.
+  (0, 0, omega). The polygon angle/corners are not used (but see polygons="clump" below).
+
+Polygons as clumps (write_deck(..., polygons="clump", spheres=N), issue 30). Every polygon
+  becomes a YADE clump of N spheres (default 12): the discs of clumps.clump(corners, N), i.e.
+  maximal inscribed discs on the polygon's medial axis, as spheres centred in the plane z = 0,
+  placed by the model's angle and position (centre_world = (x, y) + R(angle) centre_body);
+  disc particles of the model stay single spheres as above. How YADE 2023.02a is driven:
+    - O.bodies.appendClumped(spheres) (discretization 0) makes the clump body. Its centre, mass
+      and inertia come from Clump::updateProperties, which weighs each sphere by
+      material.density * 4/3 pi r^3 (probe: state.mass of the spheres is ignored) and sums the
+      spheres' 3D inertias 2/5 m r^2 with no correction for their overlaps. So each sphere gets
+      its own material whose density makes density * 4/3 pi r^3 = w_i, w = clumps.disc_masses
+      (positive weights, sum = the model mass, centre at the body-frame origin = the polygon's
+      centroid); the clump's centre then is the model's (x, y) to round-off (checked, then set
+      exactly). The spheres' masses and inertias play no other part: NewtonIntegrator skips
+      clump members (no gravity on them, their forces are summed onto the clump), and the
+      explicit kn/cn path of the Ip2 never reads a mass.
+    - After appendClumped: state.blockedDOFs = 'zXY', state.mass = the model mass (the clump's
+      weight m g, since gravity acts on the clump's state.mass), state.inertia = the model
+      inertia on all three axes, state.vel = (vx, vy, 0), state.angVel = (0, 0, omega)
+      (appendClumped zeroes both). The inertia is stored in the clump's principal frame (its
+      state.ori); for a planar clump global z is a principal axis, the largest moment, local
+      axis 2 (the deck finds it from ori and refuses a clump with no local axis along z). With
+      rotations blocked NewtonIntegrator uses its "spherical" integrator, which divides the
+      global torque's components by inertia[0..2] (probe: inertia (1, 2, 4), torque (1, 1, 1),
+      blockedDOFs 'zXY' -> angVel (0, 0, dt/4)), so inertia[2] is what acts on the z spin in
+      either reading; all three are set to the model inertia.
+    - Contacts: every sphere of a clump is a sphere of the disc deck's law: material kn_i = 2 kn,
+      ks_i = 2 kt, cn_i = gamma_n * m (m the polygon's mass), so a sphere-sphere contact between
+      clumps i and j gets kn, kt and gamma_n m_i m_j / (m_i + m_j), and a sphere-wall contact kn,
+      kt and gamma_n m_i. Spheres of one clump never interact (the collider skips them).
+    - Deletion: DomainLimiter skips clump members and erases a clump (with its spheres) when the
+      clump's centre leaves the box (probe), i.e. the centre of mass, as polydem's drain.
+    - Outputs: one row per clump (its centre of mass, velocity and z spin); final.csv's radius is
+      the polygon's equal-area radius (the model's "radius"); floor.csv has one row per floor
+      contact of a sphere (a clump lying on an edge gives several rows; the load is their sum).
+  What differs from polydem's polygons:
+    - The outline: the union of N discs inside the polygon (corners rounded off, edges
+      scalloped): at N = 12 about 0.987 of the area and a largest outline deviation of 0.03
+      equal-area radii (clumps.outline_error); the mass, centroid and inertia are the polygon's.
+    - The contact law: polydem has one contact per polygon pair; a clump has one per touching
+      sphere pair, each with the full kn, kt, cn and mu. Several of the medial-axis discs touch
+      each edge, so a flat edge resting on the floor touches it with several spheres (12 spheres,
+      20 heptagons at rest: 4 to 6 floor contacts for 14 of them, 1 or 2 for the others): several
+      times polydem's normal stiffness and damping there; the contact normals are the spheres'
+      centre lines, not the edge's normal. Clump restitution and stiffness need calibrating.
+    - Everything listed below for discs (leapfrog, insertion one step ahead, contact point).
 
 Normal contact law. Law2_ScGeom_ViscElPhys_Basic with ViscElMat materials whose kn, cn, ks, cs
   are given directly (so YADE derives nothing from Young's modulus). Its normal force is
@@ -87,7 +133,7 @@ Remaining differences from polydem
   - YADE's contact point is the middle of the overlap, and the tangential relative velocity
     and torque use the lever arm centre -> contact point (r - delta/2 for equal discs):
     a relative difference of order delta/r in the tangential kinematics.
-  - Polygons are discs (by design of the comparison).
+  - Polygons are discs (by design of the comparison), unless polygons="clump" (see above).
   - Floor forces are from the last force evaluation (one step before the final positions).
   - Like polydem's law, nothing damps the tangential spring, so a rolling disc keeps a small
     undamped oscillation of vx and omega*r (test 3: +-0.3 % about the mean).
@@ -134,10 +180,34 @@ def _wall_spec(w: dict, size: float) -> tuple:
     return ("facet", a, b, c)
 
 
+def _clump_members(p: dict, spheres: int) -> list:
+    """[(cx, cy, r, w), ...] of polygon particle p: body-frame sphere centres and radii
+    (clumps.clump) and weights w (clumps.disc_masses: sum p["mass"], centre at the origin, which
+    is the polygon's centroid) that only place YADE's clump centre (see the docstring)."""
+    try:
+        from . import clumps
+    except ImportError:           # imported as a plain module (validation/translators on the path)
+        import clumps
+    centres, radii = clumps.clump(p["corners"], spheres)
+    try:
+        w = clumps.disc_masses(centres, radii, p["mass"])
+    except ValueError as e:
+        raise ValueError(f"YADE deck: particle {p['id']}: no positive sphere weights put the clump's "
+                         f"centre at the polygon's centroid with {spheres} spheres ({e}); use more spheres")
+    return [(float(c[0]), float(c[1]), float(r), float(wi)) for c, r, wi in zip(centres, radii, w)]
+
+
 def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
-               rolling_friction: float = 0.0) -> list[str]:
+               rolling_friction: float = 0.0, polygons: str = "disc", spheres: int = 12) -> list[str]:
+    """polygons: "disc" (a polygon runs as its equal-area disc) or "clump" (a clump of `spheres`
+    spheres with the polygon's mass, centroid and inertia; see the module docstring)."""
     directory = pathlib.Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
+    if polygons not in ("disc", "clump"):
+        raise ValueError(f"YADE deck: polygons={polygons!r}; use 'disc' or 'clump'")
+    if polygons == "clump" and int(spheres) < 2:
+        raise ValueError("YADE deck: a clump needs at least 2 spheres (YADE treats a clump of one "
+                         "sphere as that sphere, centred on the medial axis, not at the centroid)")
     if rolling_friction > 0:
         raise NotImplementedError("YADE deck: no rolling friction matching polydem's (see docstring)")
     c = model["contact"]
@@ -155,6 +225,11 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     rows = [(p["id"], int(p["step"]), p["radius"], p["mass"], p["x"], p["y"],
              p.get("vx", 0.0), p.get("vy", 0.0), p.get("omega", 0.0))
             for p in model["particles"]]
+    if polygons == "clump":
+        # (..., omega, inertia, angle, members): members None for a disc, else _clump_members.
+        rows = [r + ((p["inertia"], p.get("angle", 0.0), _clump_members(p, int(spheres)))
+                     if p.get("shape") == "polygon" else (None, None, None))
+                for r, p in zip(rows, model["particles"])]
     rows.sort(key=lambda r: r[1])  # stable: keeps insertion order within a step
 
     params = {
@@ -168,7 +243,12 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
         "walls": [_wall_spec(w, size) for w in walls],
         "floor": floor,
     }
-    (directory / DECK_NAME).write_text(_DECK_TEMPLATE.format(params=repr(params), rows=repr(rows)))
+    if polygons == "clump":
+        fill = {"rows_comment": _CLUMP_ROWS_COMMENT, "clump_code": _CLUMP_CODE,
+                "final_radius": "(radius_of[b.id] if b.id in radius_of else b.shape.radius)"}
+    else:                          # the disc deck, unchanged
+        fill = {"rows_comment": _DISC_ROWS_COMMENT, "clump_code": "", "final_radius": "b.shape.radius"}
+    (directory / DECK_NAME).write_text(_DECK_TEMPLATE.format(params=repr(params), rows=repr(rows), **fill))
     threads = max(1, int(processes))
     argv = ["yade", "-n", "-x", "-j%d" % threads, DECK_NAME]
     if threads > 1:
@@ -178,11 +258,16 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
 
 
 # The deck. Runs inside YADE (its Python has yade's names preloaded); str.format fills in the
-# two data literals, so braces of the script itself are doubled.
+# two data literals and the three clump fields (empty or the disc text for polygons="disc", so
+# that the disc deck is as before), so braces of the script itself are doubled.
+_DISC_ROWS_COMMENT = "# (model id, insertion step, radius, mass, x, y, vx, vy, omega), sorted by step"
+_CLUMP_ROWS_COMMENT = ("# (model id, insertion step, radius, mass, x, y, vx, vy, omega, inertia, angle, members),\n"
+                       "# sorted by step; members: None for a disc, else [(cx, cy, r, w), ...]: the clump's\n"
+                       "# spheres in the body frame (centre, radius) and the weights that place its centre")
 _DECK_TEMPLATE = '''# YADE deck written by polydem validation/translators/yade.py; self-contained.
 import math
 P = {params}
-# (model id, insertion step, radius, mass, x, y, vx, vy, omega), sorted by step
+{rows_comment}
 ROWS = {rows}
 
 kn, kt, gamma_n, mu = P["kn"], P["kt"], P["gamma_n"], P["mu"]
@@ -224,7 +309,7 @@ def add_particle(row):
     b.state.angVel = Vector3(0.0, 0.0, w)
     model_id[O.bodies.append(b)] = pid
     keep.append(b)
-
+{clump_code}
 
 nxt = 0
 while nxt < len(ROWS) and ROWS[nxt][1] <= 0:
@@ -287,7 +372,7 @@ with open("raw_final.csv", "w") as f:
     for b in O.bodies:
         if b is not None and b.id in model_id:
             f.write("%d,%.17g,%.17g,%.17g,%.17g,%.17g\\n" % (model_id[b.id], b.state.pos[0], b.state.pos[1],
-                                                           b.shape.radius, b.state.vel[0], b.state.vel[1]))
+                                                           {final_radius}, b.state.vel[0], b.state.vel[1]))
 
 with open("raw_floor.csv", "w") as f:
     f.write("x,fn\\n")
@@ -332,3 +417,49 @@ def read_results(directory: pathlib.Path) -> None:
     header, rows = _read_rows(directory / "raw_floor.csv")
     rows.sort(key=lambda r: float(r[0]))
     _write_rows(out / "floor.csv", header, rows)
+
+
+# polygons="clump": inserted into the deck after add_particle (plain text, not formatted).
+_CLUMP_CODE = """
+
+# Polygons as clumps (yade.py docstring, "Polygons as clumps").
+radius_of = {}           # YADE clump id -> the polygon's equal-area radius (final.csv)
+add_disc = add_particle
+
+
+def add_clump(row):
+    pid, _, req, m, x, y, vx, vy, w, I, angle, members = row
+    c, s = math.cos(angle), math.sin(angle)
+    balls = []
+    for cx, cy, r, wi in members:
+        # Contact values as for a disc of the polygon's mass. density only sets the sphere's
+        # weight in appendClumped (density * 4/3 pi r^3 = wi), so that the clump's centre is the
+        # polygon's centroid; the clump's mass and inertia are overwritten below.
+        mat = O.materials.append(ViscElMat(kn=2 * kn, cn=gamma_n * m, ks=2 * kt, cs=0.0, frictionAngle=phi,
+                                           density=wi / (4.0 / 3.0 * math.pi * r ** 3)))
+        balls.append(utils.sphere(Vector3(x + c * cx - s * cy, y + s * cx + c * cy, 0.0), r, material=mat))
+    cid, _ids = O.bodies.appendClumped(balls)    # discretization 0: sums the spheres
+    b = O.bodies[cid]
+    if (b.state.pos - Vector3(x, y, 0.0)).norm() > 1e-9 * req:
+        raise RuntimeError("clump of particle %d: centre %s, not the polygon's (%g, %g)" % (pid, b.state.pos, x, y))
+    R = b.state.ori.toRotationMatrix()          # columns: the principal axes in world coordinates
+    k = max(range(3), key=lambda j: abs(R[2, j]))
+    if abs(abs(R[2, k]) - 1.0) > 1e-9:
+        raise RuntimeError("clump of particle %d: no principal axis along z" % pid)
+    b.state.blockedDOFs = "zXY"                  # in the plane, spin about z only
+    b.state.pos = Vector3(x, y, 0.0)
+    b.state.mass = m                             # the polygon's, not the spheres' sum
+    b.state.inertia = Vector3(I, I, I)           # inertia[k] is about z; see the docstring
+    b.state.vel = Vector3(vx, vy, 0.0)           # appendClumped zeroed them
+    b.state.angVel = Vector3(0.0, 0.0, w)
+    model_id[cid] = pid
+    radius_of[cid] = req
+    keep.extend(balls)
+    keep.append(b)
+
+
+def add_particle(row):
+    if row[11] is None:
+        add_disc(row[:9])
+    else:
+        add_clump(row)"""
