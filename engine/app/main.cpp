@@ -256,9 +256,9 @@ int run_command(int argc, char** argv) {
       std::cout << line << std::endl;
     }
   };
-  if (const std::size_t stale = run->stale_checkpoints_removed(); stale > 0)
-    note("polydem: removed " + std::to_string(stale) + " checkpoint" + (stale > 1 ? "s" : "") + " of an earlier run from " +
-         run->checkpoints().path() + "/ (this run starts over)");
+  if (const std::size_t stale = run->stale_checkpoints_moved(); stale > 0)
+    note("polydem: moved " + std::to_string(stale) + " checkpoint" + (stale > 1 ? "s" : "") + " of an earlier run from " +
+         run->checkpoints().path() + "/ to " + run->stale_checkpoints_moved_to() + "/ (this run starts over)");
   note("polydem: " + o.case_path + ", " + std::to_string(run->script().total_steps()) + " steps on " +
        std::to_string(o.threads) + " thread" + (o.threads > 1 ? "s" : "") + ", output in " + o.out_dir + "/");
   if (sim.checkpoint_every > 0)

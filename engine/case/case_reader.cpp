@@ -10,6 +10,8 @@
 #include "../core/default_stages.hpp"
 #include "../core/memory_estimate.hpp"
 #include "../core/stages.hpp"
+#include "../core/state_stream.hpp"
+#include "../io/checkpoint_format.hpp"
 
 namespace polydem {
 namespace {
@@ -36,8 +38,8 @@ bool valid_variable_name(const std::string& name) {
 constexpr std::size_t kMaxLineBytes = std::size_t{1} << 20;
 
 const char* const kCommandList =
-    "variable, timestep, gravity, plugin, include, print, run, checkpoint, sort, broadphase, narrowphase, force, "
-    "integrator, source, boundary, probe, output";
+    "variable, timestep, gravity, plugin, include, print, read_checkpoint, run, checkpoint, sort, broadphase, "
+    "narrowphase, force, integrator, source, boundary, probe, output";
 
 class Reader {
  public:
@@ -122,6 +124,30 @@ class Reader {
     line_no_ = line;
     line_text_ = text;
     including_.pop_back();
+  }
+
+  // `read_checkpoint PATH`: read and checked now (a missing or damaged file is the case's error,
+  // found by --check), applied when executed. The world it holds replaces every body, so no
+  // source or boundary may come before it.
+  void read_checkpoint(const Word& command, const Word& word) {
+    if (bodies_made_) fail(&command, "read_checkpoint replaces every body and wall: put it before any source or boundary line");
+    if (read_checkpoint_) fail(&command, "a second read_checkpoint; a case takes its world from one checkpoint");
+    std::string path = word.text;
+    if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path)) path = base_dir_ + "/" + path;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(&word, "read_checkpoint: cannot read '" + word.text + "'" + (exists(path) ? "" : ": no such file"));
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    Command c = make(CommandType::ReadCheckpoint, command);
+    c.message = path;
+    try {
+      c.payload = unseal_checkpoint(bytes.str(), path);
+    } catch (const StateError& e) {
+      fail(&word, std::string("read_checkpoint: ") + e.what());
+    }
+    read_checkpoint_ = true;
+    have_timestep_ = true;  // the checkpoint's
+    script_.commands.push_back(std::move(c));
   }
 
   CaseLocation at(const Word* w) const {
@@ -298,6 +324,10 @@ class Reader {
       expect_count(words, 2, "include PATH");
       return include(words[1]);
     }
+    if (cmd == "read_checkpoint") {
+      expect_count(words, 2, "read_checkpoint PATH");
+      return read_checkpoint(words[0], words[1]);
+    }
     if (cmd == "print") {
       Command c = make(CommandType::Print, words[0]);
       for (std::size_t k = 1; k < words.size(); ++k) c.message += (k > 1 ? " " : "") + words[k].text;
@@ -356,6 +386,7 @@ class Reader {
   }
 
   void read_stage(StageKind kind, const std::vector<Word>& words) {
+    bodies_made_ = bodies_made_ || kind == StageKind::Source || kind == StageKind::Boundary;
     if (words.size() < 2)
       fail(&words[0], "'" + words[0].text + "' needs a plugin name; available: " + registry_.names_of_kind(kind));
     const PluginInfo* info = registry_.find(kind, words[1].text);
@@ -459,6 +490,8 @@ class Reader {
   double expected_particles_ = 0;
   std::map<std::string, int> files_;  // every observer's file -> the line that writes it
   std::optional<CaseLocation> polygon_source_;  // the first source that makes polygons
+  bool bodies_made_ = false;      // a source or boundary line was read
+  bool read_checkpoint_ = false;  // a read_checkpoint line was read
   std::vector<std::string> including_;  // the files being read by include, as device:inode
   std::string force_name_;  // the last force line's law, and its line (0: none, the default)
   int force_line_ = 0;

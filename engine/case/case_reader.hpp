@@ -11,6 +11,9 @@
 //   include PATH                 reads PATH's lines here (a relative PATH from this file's folder
 //                                when not found from the current one); errors name PATH's line
 //   print TEXT...                prints TEXT (variables substituted) when the run comes to it
+//   read_checkpoint PATH         the world of a checkpoint (bodies, contacts and their history,
+//                                the clock, gravity, time step) replaces this case's, as LAMMPS's
+//                                read_restart: a finished run goes on with new commands
 //   broadphase|narrowphase|force|integrator NAME [key value]...   (one of each; a new line replaces)
 //   source|boundary|probe|output NAME [key value]...              (any number)
 //

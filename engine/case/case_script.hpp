@@ -14,13 +14,14 @@
 
 namespace polydem {
 
-enum class CommandType { Timestep, Gravity, Sort, Stage, Run, Print };
+enum class CommandType { Timestep, Gravity, Sort, Stage, Run, Print, ReadCheckpoint };
 
 struct Command {
   CommandType type = CommandType::Run;
   CaseLocation where;
   std::string text;            // the line's words after substitution, one blank apart
-  std::string message;         // Print: the words after 'print'
+  std::string message;         // Print: the words after 'print'; ReadCheckpoint: the file's path
+  std::string payload;         // ReadCheckpoint: the checkpoint's payload, read and checked with the case
   double timestep = 0;         // Timestep
   Vec2 gravity{0, 0};          // Gravity
   long long sort_every = 0;    // Sort: reorder the bodies in space every this many steps

@@ -1,6 +1,9 @@
 #include "checkpoint_directory.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <sys/stat.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -66,9 +69,21 @@ std::vector<CheckpointFile> CheckpointDirectory::list() const {
   return files;
 }
 
-std::size_t CheckpointDirectory::clear() const {
+std::size_t CheckpointDirectory::set_aside(std::string& moved_to) const {
   const std::vector<CheckpointFile> files = list();
-  for (const CheckpointFile& f : files) std::remove(f.path.c_str());
+  if (files.empty()) return 0;
+  for (int n = 1;; ++n) {
+    moved_to = dir_ + ".earlier." + std::to_string(n);
+    struct stat st;
+    if (stat(moved_to.c_str(), &st) != 0) break;
+  }
+  make_directories(moved_to);
+  for (const CheckpointFile& f : files) {
+    const std::string to = moved_to + f.path.substr(f.path.find_last_of('/'));
+    if (std::rename(f.path.c_str(), to.c_str()) != 0)
+      throw std::runtime_error("cannot move the earlier run's checkpoint " + f.path + " to " + to + ": " +
+                               std::strerror(errno));
+  }
   return files.size();
 }
 

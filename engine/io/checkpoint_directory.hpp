@@ -25,8 +25,11 @@ class CheckpointDirectory {
   // Returns the new file's path; throws std::runtime_error when it cannot be written.
   std::string write(const Simulation& sim, const CaseScript& script) const;
   std::vector<CheckpointFile> list() const;  // newest (highest step) first
-  // Removes every checkpoint: a run that starts over into this directory makes them stale.
-  std::size_t clear() const;
+  // Moves every checkpoint aside, into OUT/checkpoint.earlier.N/ (the first N free), for a run
+  // that starts over into this directory: they describe another run, so this one must not mix
+  // with them, but no checkpoint is deleted that the user did not delete. Returns how many
+  // moved and, in `moved_to`, where. Throws std::runtime_error when they cannot be moved.
+  std::size_t set_aside(std::string& moved_to) const;
 
  private:
   std::string dir_;

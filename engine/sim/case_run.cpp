@@ -38,8 +38,9 @@ CaseRun::CaseRun(const Registry& registry, CaseScript script, const CaseRunOptio
     next_ = sim_->position().command + 1;
     pending_ = true;
   } else {
-    // They describe the run whose outputs this one overwrites: resuming from them would mix two runs.
-    stale_removed_ = checkpoints_.clear();
+    // They describe the run whose outputs this one overwrites: resuming from them would mix two
+    // runs. They are moved aside, not deleted: they may be all a long run leaves.
+    stale_removed_ = checkpoints_.set_aside(stale_moved_to_);
   }
 }
 
@@ -60,6 +61,17 @@ void CaseRun::run_script(RunMonitor* monitor) {
   else sim_->execute_commands(script_, next_, script_.commands.size(), monitor);
   pending_ = sim_->interrupted();
   next_ = pending_ ? sim_->position().command + 1 : script_.commands.size();
+  // The end of every run leaves a checkpoint, so that a finished run can go on with new commands
+  // (read_checkpoint). Only of the script's own course, after a step, and when the case ends
+  // with its 'run' line: a checkpoint is taken in a run command, and --resume requires one.
+  const bool ends_in_a_run = !script_.commands.empty() && script_.commands.back().type == CommandType::Run;
+  if (!pending_ && !off_script_ && ends_in_a_run && sim_->steps_run() > 0) {
+    try {
+      last_checkpoint_ = checkpoints_.write(*sim_, script_);
+    } catch (const std::exception& e) {
+      if (warn_) warn_(std::string("the end-of-run checkpoint could not be written: ") + e.what());
+    }
+  }
 }
 
 std::string CaseRun::pending_run() const {

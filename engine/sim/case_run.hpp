@@ -84,7 +84,9 @@ class CaseRun {
 
   std::int64_t resumed_from_step() const { return resumed_from_step_; }  // -1 unless resumed
   const std::string& resumed_from() const { return resumed_from_; }      // the checkpoint's path
-  std::size_t stale_checkpoints_removed() const { return stale_removed_; }
+  // Checkpoints of an earlier run found in OUT/checkpoint/ and moved aside, and where to.
+  std::size_t stale_checkpoints_moved() const { return stale_removed_; }
+  const std::string& stale_checkpoints_moved_to() const { return stale_moved_to_; }
   const std::string& last_checkpoint() const { return last_checkpoint_; }
   const CheckpointDirectory& checkpoints() const { return checkpoints_; }
 
@@ -100,7 +102,7 @@ class CaseRun {
   bool off_script_ = false;
   bool observers_finished_ = false;
   std::int64_t resumed_from_step_ = -1;
-  std::string resumed_from_, last_checkpoint_;
+  std::string resumed_from_, last_checkpoint_, stale_moved_to_;
   std::size_t stale_removed_ = 0;
   std::function<void(const std::string&)> warn_;
 };

@@ -2,6 +2,8 @@
 
 #include "../core/default_stages.hpp"
 #include "../core/spatial_order.hpp"
+#include "../core/state_stream.hpp"
+#include "../core/world_state.hpp"
 #include "fused_pass.hpp"
 
 #include <algorithm>
@@ -121,6 +123,18 @@ void Simulation::execute(Command& c, long long total_steps, RunMonitor* monitor)
       }
       break;
     case CommandType::Print: print(c.message); break;
+    case CommandType::ReadCheckpoint: {
+      // The world only: the loop's counters and the stages' states were the other case's; this
+      // case's stages start afresh on it (a broadphase finds the pairs again, and the contact
+      // table carries their history over to them).
+      StateReader in(c.payload, c.message);
+      in.block("case");
+      in.block("position");
+      load_world(in, world_);
+      checked_bodies_ = 0;
+      staged_keys_ = ~0ull;
+      break;
+    }
     case CommandType::Run: {
       SettleRule rule{c.settle_tolerance, c.settle_hold};
       run(c.steps, total_steps, monitor, c.until_settled ? &rule : nullptr);

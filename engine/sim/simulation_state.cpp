@@ -115,7 +115,8 @@ void Simulation::restore(CaseScript& script, StateReader& in) {
       case CommandType::Gravity: world_.gravity = c.gravity; break;
       case CommandType::Sort: sort_every_ = c.sort_every; break;
       case CommandType::Stage: add_stage(*c.plugin, std::move(c.stage), /*act=*/false, &c.where); break;
-      case CommandType::Print: break;  // printed before the checkpoint was taken
+      case CommandType::Print: break;           // printed before the checkpoint was taken
+      case CommandType::ReadCheckpoint: break;  // the world is the checkpoint's own, below
       case CommandType::Run: ensure_core_stages(); break;  // as run() did when it started
     }
   }

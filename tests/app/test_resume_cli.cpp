@@ -154,7 +154,9 @@ TEST(ResumeCli, DamagedNewestCheckpointIsNamedAndThePreviousOneUsed) {
   ASSERT_EQ(run.polydem("--checkpoint-every 1500").status, 0);  // the command line wins: 7500, 9000
   std::vector<std::string> files = run.checkpoints();
   ASSERT_EQ(files.size(), 2u) << "the newest two are kept";
-  EXPECT_NE(files[0].find("step_000000009000.ckpt"), std::string::npos) << files[0];
+  // The newest is the end of the run's (it settled after step 9000), the one before step 9000's.
+  EXPECT_NE(files[1].find("step_000000009000.ckpt"), std::string::npos) << files[1];
+  EXPECT_GT(files[0], files[1]);
   // One byte changed in the middle: the checksum catches it.
   {
     std::fstream f(files[0], std::ios::in | std::ios::out | std::ios::binary);
@@ -184,6 +186,61 @@ TEST(ResumeCli, RefusesAChangedCaseAndLeavesTheOutputs) {
   EXPECT_NE(r.output.find("another version of the case"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("c.case:10"), std::string::npos) << "names the force line: " << r.output;
   EXPECT_TRUE(slurp(run.out + "/final.csv") == final_csv);
+}
+
+// A finished run goes on in a new case (LAMMPS's read_restart): the world of its end-of-run
+// checkpoint, this case's stages, more steps. The reference is the first case with the extra
+// `run` line appended: the same state, bit for bit (contact history and Gear's derivatives come
+// with the world; the broadphase starts afresh, which changes no result). The case has no
+// source still pouring: a source's schedule is a stage's state, which a new case does not take.
+TEST(ResumeCli, AFinishedRunGoesOnInANewCaseFromItsCheckpoint) {
+  const char* const settling = R"(timestep 2e-5
+gravity 0 -9.81
+boundary box xlo -0.05 xhi 0.05 ylo 0 yhi 0.1 thickness 0.01
+source fill_region xlo -0.045 xhi 0.045 ylo 0.001 yhi 0.09 count 40 shape roundish corners 7 radii 0.004,0.006 fractions 0.5,0.5 seed 5
+broadphase  sweep_and_prune
+narrowphase closest_feature
+force       overlap_area modulus 1e7 damping 0.3 friction ${friction}
+integrator  gear order 3
+run 3000
+)";
+  RunDir first("extend-first");
+  std::ofstream(first.case_path) << settling;
+  ASSERT_EQ(first.polydem("").status, 0);
+  const std::vector<std::string> files = first.checkpoints();
+  ASSERT_FALSE(files.empty());
+  EXPECT_NE(files[0].find("step_000000003000.ckpt"), std::string::npos) << "the end of the run leaves one";
+  RunDir reference("extend-reference");
+  std::ofstream(reference.case_path) << settling << "run 2000\n";
+  ASSERT_EQ(reference.polydem("").status, 0);
+  RunDir next("extend-next");
+  std::ofstream(next.case_path) << "read_checkpoint " << files[0] << R"(
+broadphase  sweep_and_prune
+narrowphase closest_feature
+force       overlap_area modulus 1e7 damping 0.3 friction ${friction}
+integrator  gear order 3
+run 2000
+)";
+  const Result r = next.polydem("");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(next.hash(), reference.hash());
+  EXPECT_NE(slurp(next.out + "/summary.json").find("\"particles\": 40"), std::string::npos);
+  // A rerun into the first run's directory moves its checkpoints aside; none is deleted.
+  const Result again = first.polydem("");
+  ASSERT_EQ(again.status, 0) << again.output;
+  for (const std::string& f : files) {
+    const std::string moved = first.out + "/checkpoint.earlier.1" + f.substr(f.find_last_of('/'));
+    EXPECT_TRUE(std::filesystem::exists(moved)) << moved;
+  }
+  // A checkpoint that is not one, and one read after the bodies are made, are the case's errors.
+  std::ofstream(next.case_path) << "read_checkpoint " << next.case_path << "\nrun 1\n";
+  Result bad = next.polydem("--check");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("read_checkpoint:"), std::string::npos) << bad.output;
+  std::ofstream(next.case_path) << "boundary drain below 0\nread_checkpoint " << files[0] << "\nrun 1\n";
+  bad = next.polydem("--check");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("before any source or boundary"), std::string::npos) << bad.output;
 }
 
 TEST(ResumeCli, WithoutACheckpointSaysSoAndFails) {

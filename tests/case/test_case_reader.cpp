@@ -155,7 +155,7 @@ TEST_F(CaseReader, SortTakesEveryAndAStepCount) {
 
 TEST_F(CaseReader, UnknownCommandListsCommands) {
   const CaseError e = expect_error("timestep 1e-5\n  frobnicate 3\n", 2, 3, "frobnicate",
-                                   {"unknown command 'frobnicate'", "variable, timestep, gravity, plugin, include, print, run",
+                                   {"unknown command 'frobnicate'", "variable, timestep, gravity, plugin, include, print, read_checkpoint, run",
                                     "broadphase", "narrowphase", "force", "integrator", "source", "boundary",
                                     "probe", "output"});
   EXPECT_EQ(e.where().line_text, "  frobnicate 3");
