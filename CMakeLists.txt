@@ -27,9 +27,10 @@ find_package(Threads REQUIRED)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 # Vector instructions: sse2, x86-64's baseline, runs on any x86-64 machine; avx2 (Haswell, Zen and
-# later) lets the compiler use three-operand instructions and ran 4500 heptagons 3-8% faster
-# (README, "Quick start"). Never FMA: a fused multiply-add rounds once where the portable build rounds
-# twice, and the two builds must give the same bits (.ci/simd_identity.sh checks that they do).
+# later) lets the compiler use three-operand instructions, which need no register copies and ran
+# heptagons faster (bench/HISTORY.md, "CMakeLists.txt: POLYDEM_SIMD=avx2"). Never FMA: a fused
+# multiply-add rounds once where the portable build rounds twice, and the two builds must give
+# the same bits (.ci/simd_identity.sh checks that they do).
 set(POLYDEM_SIMD "sse2" CACHE STRING "x86-64 vector instructions: sse2 (portable) or avx2 (faster, same results)")
 set_property(CACHE POLYDEM_SIMD PROPERTY STRINGS sse2 avx2)
 if(POLYDEM_SIMD STREQUAL "avx2")

@@ -7,7 +7,8 @@
 // until about 0.35 s and then hold ~1.95 contacts per particle; see warm_up), the same S steps
 // are timed `repeat` times in a row;
 // `--save` keeps the warmed-up packing and `--from` times it again without the warm-up (a
-// 64000-heptagon warm-up is ten minutes). The JSON gives every repetition,
+// 64000-heptagon warm-up takes minutes: bench/HISTORY.md, "engine/app/bench.cpp: --save and
+// --from"). The JSON gives every repetition,
 // the median and the best, and the stage breakdown of the best. Case reading and packing are
 // excluded from the timings; no output is written. Memory: the peak resident size over the
 // whole run (warm-up included) less what the process held before the case was read, per particle.

@@ -1,8 +1,9 @@
 #pragma once
 // What a particle costs in memory, to refuse a case that cannot fit before any work starts
 // (rather than to be killed by the kernel an hour into a pour). The figure is a little above
-// what a roundish heptagon measured at 16 000 and 64 000 (2.32 kB, `polydem bench`'s
-// peak_bytes_per_particle, 2026-12-18): the store's arrays with Gear's derivatives, a shape of
+// what a roundish heptagon measured at 16 000 and 64 000 particles when it was set (`polydem
+// bench`'s peak_bytes_per_particle; bench/HISTORY.md, "engine/core/memory_estimate.hpp: 2400
+// bytes a particle"): the store's arrays with Gear's derivatives, a shape of
 // its own, its corners in its own frame and posed, about two contacts and the broadphase's
 // entries. Discs take less, polygons of more corners more. Measured figures are in
 // bench/README.md.

@@ -33,8 +33,9 @@ class PosedCorners {
   // |x - x_before| + R |angle - angle_before|, R the bounding radius (a chord is no longer than
   // its arc). Infinite after a change of layout, when there is no pose before to compare with,
   // and for discs, whose pairs are measured in closed form every step anyway (the root it
-  // takes was a sixth of posing a disc). Lets a narrowphase keep a separated pair apart
-  // without measuring it (the gap it had, less both bodies' motion, is still a gap).
+  // would take is a sizeable part of posing a disc: bench/HISTORY.md,
+  // "engine/core/posed_corners.hpp: no motion for discs"). Lets a narrowphase keep a separated
+  // pair apart without measuring it (the gap it had, less both bodies' motion, is still a gap).
   double motion(std::size_t body) const { return motion_[body]; }
 
  private:
@@ -42,8 +43,9 @@ class PosedCorners {
   std::vector<Vec2> corners_;
   // Each polygon's corners in its own frame, copied from its Shape in store order, beside the
   // posed ones. Posing read them through the body's Shape (a line of its own, and the corners on
-  // the heap between the edge normals); one stream instead made 64 000 roundish heptagons 1.19
-  // times as fast. Bodies added (a pour) have theirs appended; a renumbering copies all again.
+  // the heap between the edge normals); one stream instead is faster (bench/HISTORY.md,
+  // "engine/core/posed_corners.hpp: the corners in their own frame, in store order"). Bodies
+  // added (a pour) have theirs appended; a renumbering copies all again.
   std::vector<Vec2> local_;
   std::vector<Box> boxes_;
   std::vector<Vec2> last_position_;

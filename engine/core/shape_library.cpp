@@ -106,7 +106,8 @@ std::vector<std::uint32_t> ShapeLibrary::reorder(const std::vector<std::uint32_t
   for (std::uint32_t old : order) moved.push_back(std::move(shapes_[old]));
   shapes_.swap(moved);
   // A shape's key is its own, wherever it goes: renumber the entries in place. Building the
-  // index again allocated a node for every shape, a fifth of a sort of 64 000 heptagons.
+  // index again allocated a node for every shape, a large part of a sort's time
+  // (bench/HISTORY.md, "engine/core/shape_library.cpp: the index renumbered in place").
   for (auto& entry : index_) entry.second = map[entry.second];
   return map;
 }

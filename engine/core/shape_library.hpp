@@ -46,10 +46,10 @@ class ShapeLibrary {
   std::uint32_t add(Shape shape);
   // Puts the shapes in a new order (new shape k is old shape order[k], every index once), each
   // moved, not copied: their corners stay where they are on the heap. Copying them afresh, so
-  // that the corners too lay in that order, held every shape twice at the peak (64 000 roundish
-  // heptagons sorted: 2170 bytes a particle against 1925 moved) and gained nothing since the
-  // poses read each polygon's corners from their own array in store order (posed_corners.hpp):
-  // 0.99-1.00 of the copy's speed on 64 000 heptagons, shuffled or in rows. Returns the old
+  // that the corners too lay in that order, held every shape twice at the peak and gained
+  // nothing, since the poses read each polygon's corners from their own array in store order
+  // (posed_corners.hpp; bench/HISTORY.md, "engine/core/shape_library.hpp: shapes moved, not
+  // copied, by reorder"). Returns the old
   // index -> new index map; whoever holds indices must renumber them.
   std::vector<std::uint32_t> reorder(const std::vector<std::uint32_t>& order);
   const Shape& operator[](std::uint32_t index) const { return shapes_[index]; }

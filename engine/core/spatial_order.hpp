@@ -4,9 +4,10 @@
 // the particles' extent (rows in a heap or a wide packing), so a particle's neighbours are the
 // ones just before and after it in the store and those about one row's length away: every
 // kernel walks the store in a few steady streams that the caches hold and the prefetchers
-// follow. Measured on 64000 discs in a 955 x 67 box: a Z-order curve ran 19% slower than rows
-// (it keeps neighbours as close on average, but jumps at its quadrant boundaries), columns 3-5%
-// slower. Walls first keep their contacts' records at the front of the table, where the
+// follow. A Z-order curve (it keeps neighbours as close on average, but jumps at its quadrant
+// boundaries) and columns both ran slower than rows (bench/HISTORY.md,
+// "engine/core/spatial_order.hpp: strips along the long side"). Walls first keep their
+// contacts' records at the front of the table, where the
 // one-pass step wants them (see ordered_pass.hpp). Ties keep the bodies' present order: the
 // order is a function of positions and present order alone, the same for any thread count.
 #include <cstdint>

@@ -7,8 +7,9 @@
 // the bodies, each item on its own), so that the engine can run two of them in one parallel pass:
 // detection and force law block by block, then force sums and corrector body by body. Every pass
 // wakes the threads once and waits for them once; on a virtual machine a wake-up costs tens of
-// microseconds, as much as a whole step of a few thousand discs, so passes are what a step's
-// parallel speedup is made of (README.md, "Benchmarks").
+// microseconds, a good part of a small system's whole step, so passes are what a step's
+// parallel speedup is made of (bench/HISTORY.md, "engine/core/stages.hpp: two kernels in one
+// pass").
 #include <string>
 #include <vector>
 
@@ -25,8 +26,8 @@ class StateWriter;
 // Items per block of the ranged passes. Contacts: ~128 polygon pairs (a few microseconds each)
 // or disc pairs, enough to amortise handing out a block, few enough that two threads finish
 // within a block of each other. Bodies: the per-body work is a few dozen flops, so 128 bodies
-// take ~4 microseconds. With 512 the body passes of 4500 heptagons kept the busier of two
-// threads 1.10-1.16 times the mean, with 128 1.04-1.05.
+// take a few microseconds; larger body blocks left two threads less evenly loaded
+// (bench/HISTORY.md, "engine/core/stages.hpp: blocks of 128 bodies").
 inline constexpr std::size_t kContactGrain = 128;
 inline constexpr std::size_t kBodyGrain = 128;
 class StateReader;

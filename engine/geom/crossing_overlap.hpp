@@ -32,7 +32,8 @@ bool crossing_edges_of(const OverlapPolygon& p, CrossingEdges& at);
 // the crossings `at` (the warm start); when those no longer hold, by clipping, and `at` is set
 // to the crossings found (kUnknown with no overlap, or more than two crossings). Inline, with
 // the clip out of line: nearly every call in a packing's step takes the crossings, and a call
-// of its own cost about a tenth of what the kernel does (44 instructions in 490).
+// of its own costs a noticeable part of what the kernel does (bench/HISTORY.md,
+// "engine/geom/crossing_overlap.hpp: the warm start inline").
 OverlapGeometry clipped_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,
                                          const Vec2& fallback_direction);
 inline OverlapGeometry warm_overlap_geometry(const PolygonView& a, const PolygonView& b, CrossingEdges& at,

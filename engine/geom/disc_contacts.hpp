@@ -14,7 +14,8 @@ struct ContactGeometry {
 };
 
 // Inline: the narrowphase's loop over disc pairs calls it for every candidate, from a plugin,
-// and as a library call it was a tenth of a disc step.
+// and as a library call it was a sizeable part of a disc step (bench/HISTORY.md,
+// "engine/geom/disc_contacts.hpp: disc_disc inline").
 inline ContactGeometry disc_disc(const Vec2& center_a, double radius_a, const Vec2& center_b, double radius_b) {
   const Vec2 d = center_b - center_a;
   const double r = d.norm();

@@ -9,9 +9,9 @@ void clip_overlap(const PolygonView& a, const PolygonView& b, OverlapPolygon& ou
   // Most of b's edge lines cannot cut a in a packing's shallow contacts: a's bounding disc lies
   // wholly inside them. Those are skipped (one test each, not one per corner), and the clipping
   // starts at the line a's centre is farthest outside, the face a presses into, which leaves a
-  // small piece for the rest. Measured on 20,000 shallow heptagon contacts (depth up to 2% of the
-  // radius): 3.75 of the 7 lines are left, with 16 corner tests in all, and the clip takes about
-  // 20% less time than clipping by every line (what remains is mostly loop exits mispredicted).
+  // small piece for the rest. So the clip tests fewer lines and corners than clipping by every
+  // line, and takes less time (bench/HISTORY.md, "engine/geom/polygon_overlap.cpp: the lines
+  // that cannot cut skipped").
   Vec2 centre(0, 0);
   for (int k = 0; k < a.count; ++k) centre += a.corners[k];
   centre /= a.count;

@@ -1,6 +1,7 @@
 #pragma once
 // sin and cos of one angle at once, for posing every polygon's corners every step: libm's
-// sincos, a call with the general argument reduction, was 9% of a 4500-heptagon step. This one
+// sincos, a call with the general argument reduction, was a sizeable part of a heptagon step
+// (bench/HISTORY.md, "engine/geom/sin_cos.hpp: an inline sin_cos"). This one
 // is inline: it reduces by pi/2 in three 33-bit parts (exact products for |k| < 2^20, the
 // remainder kept in two doubles), evaluates the classical minimax polynomials of fdlibm's
 // kernels on [-pi/4, pi/4] and picks the quadrant by selects. Within one unit in the last place

@@ -1,10 +1,11 @@
 #pragma once
 // Whether the next step runs shared among the threads or on the calling thread alone, decided
-// from the steps' measured wall times. Sharing a pass costs a wake-up (~25 microseconds on a
-// 2-vCPU virtual machine) and moves cache lines between the cores; a small system's step
-// (1000 discs: a few passes of tens of microseconds) does not earn that back, and ran slower
-// on two threads than on one. Per step, not per pass, because what sharing costs lands partly
-// in the passes after it (a body moved on one core is read on the other).
+// from the steps' measured wall times. Sharing a pass costs a wake-up (tens of microseconds on
+// a virtual machine) and moves cache lines between the cores; a small system's step, a few
+// short passes, does not earn that back and runs slower on two threads than on one
+// (bench/HISTORY.md, "engine/sched/sharing_policy.hpp: small systems run alone"). Per step,
+// not per pass, because what sharing costs lands partly in the passes after it (a body moved
+// on one core is read on the other).
 //
 //   steps:   0..15 shared | 16..31 alone | then the faster way; at the end of each period after
 //            that, the faster way is timed for a window and the other way for the next, and the
@@ -12,11 +13,10 @@
 //            choice is made or changed, 4096 after that: 256, 256, 4096, 4096, ...
 //
 // Why the short periods first: a program that starts beside the run while the first windows
-// are timed makes sharing look slower. A `polydem bench` piped into a Python that reads its JSON
-// (38 ms of start-up; 0.13 ms a step for 1000 heptagons) ran 3984 of its 4000 steps alone, at 7.7 M
-// particle-steps/s instead of the 10.5 M that sharing gave, in 1 run of 4 by hand and in 4 of 4
-// inside bench/sweep.sh: the choice held for 4096 steps. Now a wrong first choice lasts 256 steps,
-// unless what slowed it lasts too. Two short periods, not more, so that they are over by step
+// are timed makes sharing look slower, and with a long first period that wrong choice held for
+// a whole benchmark (bench/HISTORY.md, "engine/sched/sharing_policy.hpp: two short periods
+// first"). With them a wrong first choice lasts 256 steps, unless what slowed it lasts too.
+// Two short periods, not more, so that they are over by step
 // 544, within `polydem bench`'s 1000 warm-up steps: its timed steps are timed as before. Once
 // the periods are long, 16 steps in 4096 run the slower way (0.4%); a heap poured at one particle
 // per hundred steps has grown by some 40 particles between two timings.
@@ -24,11 +24,10 @@
 // Each window's first kSettle steps are not counted (caches refilling after the switch); the
 // rest give a mean without their slowest step, which one slow step (an output written, the
 // host taking the core) does not move. A mean, not a median: what a run gets is the mean, and
-// shared steps have a tail that a median does not see. 1000 discs on two threads, timed
-// shared at 0.037-0.039 ms a step (median) against 0.035-0.038 alone, ran at 20 M
-// particle-steps/s when every step was shared (0.050 ms a step), 28 M alone: the medians nearly
-// tied, and when one came out the wrong way a sweep's run went shared at 22 M. Which way a step
-// runs never changes what it computes (task_system.hpp).
+// shared steps have a tail that a median does not see, so the medians of the two ways can
+// nearly tie while one way is much the slower run (bench/HISTORY.md,
+// "engine/sched/sharing_policy.hpp: a mean, not a median"). Which way a step runs never
+// changes what it computes (task_system.hpp).
 #include <algorithm>
 #include <array>
 

@@ -2,8 +2,9 @@
 // A pool of Boost.Thread workers behind the TaskSystem interface. The calling thread works too,
 // so `threads N` means N threads busy in a parallel_for.
 //
-// Built for a 2-vCPU virtual machine, where waking a sleeping thread takes ~25 microseconds (an
-// interrupt through the hypervisor) and nothing may spin:
+// Built for a 2-vCPU virtual machine, where waking a sleeping thread takes tens of microseconds
+// (an interrupt through the hypervisor; bench/HISTORY.md, "engine/sched/thread_pool.hpp: a
+// caller that never waits for a wake-up") and nothing may spin:
 //
 //   * Idle workers sleep on a condition variable; nobody spins.
 //   * set_alone(true) runs every pass on the caller until it is cleared: the engine does so
@@ -15,8 +16,9 @@
 //   * Each worker owns a segment of the blocks (worker w: the w-th of W equal parts) and takes
 //     its own blocks first, front to back, then helps the others with theirs. The same worker
 //     thus meets the same contacts and bodies step after step, and they stay in its core's
-//     cache (dynamic hand-out from one counter mixes them between cores every pass, which cost
-//     ~15% in cache misses on a 4500-heptagon packing). Uneven blocks still balance.
+//     cache (dynamic hand-out from one counter mixes them between cores every pass, and the
+//     cache misses cost time: bench/HISTORY.md, "engine/sched/thread_pool.hpp: a segment of
+//     the blocks per worker"). Uneven blocks still balance.
 //
 // Which worker runs a block never changes what the block computes (task_system.hpp), so none
 // of this touches results.

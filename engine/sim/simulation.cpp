@@ -275,8 +275,9 @@ void Simulation::compute_forces() { contact_pass(find_contacts()); }
 
 bool Simulation::find_contacts() {
   // A pair set the broadphase did not change, which the table was staged with last (nothing
-  // renumbered or restored it since), needs no compare: at 64 000 discs the copy and compare
-  // of an unchanged set took 0.4 ms a step, serial.
+  // renumbered or restored it since), needs no compare: on a large system the serial copy and
+  // compare of an unchanged set is a visible part of the step (bench/HISTORY.md, "engine/sim:
+  // an unchanged pair set is not compared").
   Broadphase::Found found;
   at_line(broadphase_where_, broadphase_.get(), [&] { found = broadphase_->current_pairs(world_, tasks_, pairs_); });
   ContactTable& table = world_.contacts;

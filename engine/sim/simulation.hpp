@@ -202,8 +202,9 @@ class Simulation {
   long long steps_run_ = 0;
   long long fused_steps_ = 0;
   long long one_pass_steps_ = 0;
-  // `sort every N`: like LAMMPS's atom sorting, on by default, every 1000 steps. 64000 discs
-  // stored in random order ran at 0.62 of the speed they reach sorted (README, Benchmarks).
+  // `sort every N`: like LAMMPS's atom sorting, on by default, every 1000 steps: a large system
+  // stored in random order runs far slower than sorted (bench/HISTORY.md, "engine/sim:
+  // sort every 1000 by default").
   long long sort_every_ = 1000;
   long long sorts_ = 0;
   OrderedPass ordered_;

@@ -25,9 +25,10 @@ inline constexpr const char* kStagePartNames[kStageParts] = {
 struct alignas(64) PassClock {
   static constexpr std::size_t kParts = 8;
   double ticks[kParts] = {};
-  // The processor's time-stamp counter where there is one: 11 ns a read on this project's VM
-  // against 28 for steady_clock, and a fused pass reads it after every kernel of every block
-  // (with steady_clock those reads were 3% of a 4500-disc step).
+  // The processor's time-stamp counter where there is one: a fused pass reads the clock after
+  // every kernel of every block, and the counter is cheaper to read than steady_clock, whose
+  // reads were a measurable part of a disc step (bench/HISTORY.md,
+  // "engine/sim/stage_timers.hpp: the time-stamp counter").
   static std::uint64_t now() {
 #if defined(__x86_64__) || defined(__i386__)
     return __rdtsc();

@@ -22,9 +22,10 @@ double bound_value(const Box& box, int axis, bool upper) {
 }
 
 // Sorts pairs (i < j, i < bodies) into (i, j) order in O(pairs + bodies): a counting sort by i,
-// then each body's few pairs by j. A re-sort of 64 000 settled discs touches 250 000 pairs
-// (every bound moves when the boxes are grown again); std::sort and the merge after it took
-// 20 ms a re-sort.
+// then each body's few pairs by j. A re-sort of a settled packing touches a few pairs a body
+// (every bound moves when the boxes are grown again), and std::sort and the merge after it were
+// slower at that (bench/HISTORY.md, "plugins/broadphase/sweep_and_prune/sweep_and_prune.cpp:
+// touched pairs sorted by a counting sort").
 void sort_pairs(PairList& pairs, std::size_t bodies, std::vector<std::uint32_t>& ends, PairList& scratch) {
   ends.assign(bodies + 1, 0);
   for (const Pair& p : pairs) ++ends[p.i + 1];

@@ -12,8 +12,9 @@
 // and sorted in like any other move. A renumbering (the spatial sort, removals) renames the
 // bodies in the sorted bounds, the grown boxes and the pairs, which keep their order and
 // meaning: no body moved. Rebuilding from scratch instead, as a restored run must, grows every
-// box afresh, so that the next step measures a new set of pairs: a spatial sort of 64 000 discs
-// took 60 ms that way and takes 12 ms renamed.
+// box afresh, so that the next step measures a new set of pairs: a spatial sort takes several
+// times as long that way (bench/HISTORY.md,
+// "plugins/broadphase/sweep_and_prune/sweep_and_prune.hpp: a renumbering renamed, not rebuilt").
 //
 // `skin` (m) sorts boxes grown by that much on every side, as LAMMPS's neighbour skin: the pairs
 // are those whose grown boxes overlap (a superset), and while every body's box stays inside the
@@ -36,7 +37,8 @@ class SweepAndPrune final : public Broadphase {
   void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) override;
   Found current_pairs(const World& world, TaskSystem& tasks, PairList& scratch) override;
   // Checks the posed boxes against the grown ones in the posing pass, so that current_pairs
-  // need not (serially: 0.2 ms a step at 64 000 discs).
+  // need not, serially (bench/HISTORY.md,
+  // "plugins/broadphase/sweep_and_prune/sweep_and_prune.hpp: the skin checked in the posing pass").
   void boxes_posed(const World& world, std::size_t begin, std::size_t end) override;
 
  private:

@@ -7,8 +7,9 @@
 //   F_t  = -kt xi - ct v_t;   if |F_t| > mu F_n:  F_t = sign(F_t) mu F_n,  xi = -(F_t + ct v_t) / kt
 //
 // Why a number and not a vector: a vector spring has to be turned into each step's tangent line,
-// which cost a root and a division on every touching contact (4500 discs ran 1.21 times as fast
-// without them). The number turns with t for free, and keeps its length exactly, which the
+// which cost a root and a division on every touching contact (discs ran markedly faster
+// without them: bench/HISTORY.md, "plugins/force/common/tangential_spring.hpp: the spring as
+// one number"). The number turns with t for free, and keeps its length exactly, which the
 // turned vector kept only up to rounding. It is the vector model turned by the angle the normal
 // turned: the two differ only when the normal turns by more than a quarter turn in one step,
 // where the vector's projection flipped the spring and the number keeps it.

@@ -32,7 +32,8 @@ inline bool still_apart(const World& world, Contact& c) {
 // pair that touched at the last step is passed on as touching without being measured: the law
 // clips it anyway, and clears `touching` (with the gap 0, so the next step measures it) if the
 // two came apart. In a packing most of the pairs still measured were touching ones, so this is
-// most of the work left (4500 heptagons: the narrowphase went from 0.77 to 0.09 s per 1000 steps).
+// most of the work left (bench/HISTORY.md, "plugins/narrowphase/common/contact_detection.hpp:
+// touching pairs passed on unmeasured").
 template <class PolygonPair>
 void detect_contacts(World& world, std::size_t begin, std::size_t end, PolygonPair polygon_pair,
                      bool bound_gaps = false, bool pass_on_touching = false) {
