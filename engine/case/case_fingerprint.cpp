@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "../core/fnv1a.hpp"
+
 namespace polydem {
 
 std::vector<std::string> resolved_commands(const CaseScript& script) {
@@ -11,13 +13,12 @@ std::vector<std::string> resolved_commands(const CaseScript& script) {
 }
 
 std::uint64_t case_fingerprint(const std::vector<std::string>& commands) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::string& text : commands)
-    for (const char ch : text + '\n') {
-      h ^= static_cast<unsigned char>(ch);
-      h *= 0x100000001b3ull;
-    }
-  return h;
+  Fnv1a h;
+  for (const std::string& text : commands) {
+    h.add(text);
+    h.add("\n");
+  }
+  return h.value();
 }
 
 std::string case_difference(const CaseScript& script, const std::vector<std::string>& saved) {

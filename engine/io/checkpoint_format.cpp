@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "../core/fnv1a.hpp"
 #include "core/state_stream.hpp"
 
 namespace polydem {
@@ -24,14 +25,10 @@ T read_at(const std::string& bytes, std::size_t offset) {
 }  // namespace
 
 std::uint64_t payload_checksum(const std::string& payload) {
-  // FNV-1a; not a defence against tampering, only against damage (a torn or cut-short write,
-  // a flipped bit), which it catches with probability 1 - 2^-64.
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char c : payload) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ull;
-  }
-  return h;
+  // Against damage (a torn or cut-short write, a flipped bit), not tampering.
+  Fnv1a h;
+  h.add(payload);
+  return h.value();
 }
 
 std::string seal_checkpoint(const std::string& payload) {

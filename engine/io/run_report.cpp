@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "../core/fnv1a.hpp"
 #include "atomic_file.hpp"
 #include "json_text.hpp"
 #include "../sim/stage_table.hpp"
@@ -39,24 +40,11 @@ void write_outlines_csv(std::ostream& out, const World& w, const std::vector<std
 }
 
 std::uint64_t state_hash(const ParticleStore& b) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  auto mix = [&](double v) {
-    unsigned char bytes[sizeof v];
-    std::memcpy(bytes, &v, sizeof v);
-    for (unsigned char byte : bytes) {
-      h ^= byte;
-      h *= 0x100000001b3ull;
-    }
-  };
-  for (std::size_t i : mobile_in_id_order(b)) {
-    mix(b.position[i].x());
-    mix(b.position[i].y());
-    mix(b.angle[i]);
-    mix(b.velocity[i].x());
-    mix(b.velocity[i].y());
-    mix(b.omega[i]);
-  }
-  return h;
+  Fnv1a h;
+  for (std::size_t i : mobile_in_id_order(b))
+    for (const double v : {b.position[i].x(), b.position[i].y(), b.angle[i], b.velocity[i].x(), b.velocity[i].y(), b.omega[i]})
+      h.add(v);
+  return h.value();
 }
 
 std::string hash_text(std::uint64_t hash) {
