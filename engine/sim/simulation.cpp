@@ -58,6 +58,7 @@ void Simulation::add_stage(const PluginInfo& info, std::unique_ptr<Stage> stage,
     case StageKind::Integrator: integrator_ = stage_cast<Integrator>(std::move(stage), info); single(integrator_.get()); break;
     case StageKind::Source:
       sources_.push_back(stage_cast<Source>(std::move(stage), info));
+      source_where_.push_back(where ? std::optional<CaseLocation>(*where) : std::nullopt);
       slots_.push_back({"source", info.name, sources_.back().get()});
       // Sources act as soon as they are declared (as LAMMPS's create_atoms does), so that the
       // particles they place exist, with forces, before the first step; later calls come once
@@ -357,7 +358,8 @@ void Simulation::step(bool fuse_next) {
   head_done_ = false;
   if (sort_every_ > 0 && world_.step % sort_every_ == 0) sort_bodies();
   for (auto& b : boundaries_) b->update(world_);
-  for (auto& s : sources_) s->insert(world_);
+  for (std::size_t k = 0; k < sources_.size(); ++k)
+    at_line(source_where_[k], sources_[k].get(), [&] { sources_[k]->insert(world_); });
   check_timestep();
   // Bodies came or went (a source poured, a drain removed): pose the new layout again. Rare:
   // a pour adds one particle every hundred steps or so.

@@ -218,6 +218,7 @@ class Simulation {
   std::vector<std::unique_ptr<Boundary>> boundaries_;
   std::vector<std::unique_ptr<Observer>> observers_;
   std::vector<std::optional<CaseLocation>> observer_where_;  // per observer: its case line
+  std::vector<std::optional<CaseLocation>> source_where_;    // per source: its case line
   std::optional<CaseLocation> broadphase_where_;
   // Calls f() and reports a std::exception out of it (not a CaseError) at `where`, naming the stage.
   template <class F>

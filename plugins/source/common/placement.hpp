@@ -8,5 +8,7 @@ namespace polydem {
 
 // Checks the bodies with store index below `checked` (all of them by default).
 bool circle_is_free(const World& world, const Vec2& centre, double radius, std::size_t checked = ~std::size_t{0});
+// Whether the circle overlaps a fixed body (a wall, a floor): a place no particle will ever leave.
+bool circle_hits_a_wall(const World& world, const Vec2& centre, double radius);
 
 }  // namespace polydem

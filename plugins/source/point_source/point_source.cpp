@@ -1,6 +1,9 @@
 #include "point_source.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <sstream>
+#include <string>
 
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
@@ -28,9 +31,13 @@ void PointSource::insert(World& world) {
       drawn_ = true;
     }
     bool placed = false;
+    int walled = 0;  // tries that a wall blocked, which no later step will clear
     for (int t = 0; t < kTries && !placed; ++t) {
       const Vec2 at = p_.spot + Vec2(rng_.uniform(-p_.spread, p_.spread), rng_.uniform(-p_.spread, p_.spread));
-      if (!circle_is_free(world, at, radius_)) continue;
+      if (!circle_is_free(world, at, radius_)) {
+        walled += circle_hits_a_wall(world, at, radius_);
+        continue;
+      }
       NewBody body;
       body.shape = world.shapes.add(shape_);
       body.position = at;
@@ -40,6 +47,14 @@ void PointSource::insert(World& world) {
       body.size_class = static_cast<std::uint8_t>(class_);
       world.bodies.add(body, world.shapes, world.time);
       placed = true;
+    }
+    // A spot in a wall or a floor would pour nothing, for ever, without a word.
+    if (walled == kTries) {
+      std::ostringstream m;
+      m << "its spot (" << p_.spot.x() << ", " << p_.spot.y() << ") lies in a wall or floor: a particle of radius "
+        << radius_ << " m never fits there; move x, y clear of the walls (by more than the largest radius plus "
+        << "'spread')";
+      throw std::runtime_error(m.str());
     }
     if (!placed) return;  // the spot is busy: try again next step
     worst_delay_ = std::max(worst_delay_, world.time - due);

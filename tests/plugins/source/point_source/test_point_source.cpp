@@ -2,6 +2,8 @@
 // its spot is taken, is reproducible by seed, and is done after `count` particles.
 #include <gtest/gtest.h>
 
+#include "case/case_error.hpp"
+
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
 
@@ -34,6 +36,24 @@ source point_source x 0 y 0 rate 1000 count 5 radii 0.01
 run 100
 )");
   EXPECT_EQ(run->world().bodies.mobile_count(), 1u);
+}
+
+// A spot inside the floor slab pours nothing, ever: refused at the source's line, whether the
+// first particle is due at once or later in the run. The same spot above the floor pours.
+TEST(PointSource, ASpotInsideAWallIsRefusedAtItsLine) {
+  const std::string walls = "timestep 1e-4\ngravity 0 -9.81\nboundary box xlo -0.5 xhi 0.5 ylo 0 yhi 0.3 thickness 0.02\n";
+  for (const char* start : {"0", "0.05"}) {
+    try {
+      test::run_case(walls + "source point_source x 0 y -0.01 rate 100 count 5 radii 0.005 seed 1 start " + start +
+                     "\nrun 1000\n");
+      ADD_FAILURE() << "a spot in the floor, start " << start;
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.where().line, 4) << e.what();
+      EXPECT_NE(std::string(e.what()).find("lies in a wall or floor"), std::string::npos) << e.what();
+    }
+  }
+  auto fine = test::run_case(walls + "source point_source x 0 y 0.1 rate 100 count 5 radii 0.005 seed 1\nrun 5000\n");
+  EXPECT_EQ(fine->world().bodies.mobile_count(), 5u);
 }
 
 TEST(PointSource, SameSeedSamePour) {
