@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "builtin_plugins.hpp"
+#include "case/case_reader.hpp"
 #include "geom/disc_contacts.hpp"
 #include "io/run_report.hpp"
 #include "support/case_run.hpp"
@@ -76,12 +78,52 @@ TEST(FillRegion, HexagonalPackingIsDenseAndOverlapFree) {
 
 TEST(FillRegion, TooManyDiscsIsAnErrorAtTheSourceLine) {
   try {
-    test::run_case("timestep 1e-4\nsource fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 500 radii 0.01\n");
+    // 25 discs of radius r in a square of side 10 r: a square lattice would hold them, random
+    // placement does not (0.785 of the region: below every bound refused when the case is read).
+    test::run_case("timestep 1e-4\nsource fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 count 25 radii 0.01\n");
     FAIL() << "expected an error";
   } catch (const CaseError& e) {
     EXPECT_EQ(e.where().line, 2);
     EXPECT_NE(std::string(e.what()).find("placed only"), std::string::npos) << e.what();
   }
+}
+
+// A count that surely cannot fit is refused when the case is read, at the count's value, by the
+// bounds written here: all of the region for a mixture, pi / sqrt 12 for equal circles, 0.547
+// (random sequential adsorption) for 100 or more equal circles placed at random. Just below each
+// bound the case reads.
+TEST(FillRegion, ACountThatCannotFitIsRefusedWhenTheCaseIsRead) {
+  const double region = 0.1 * 0.1;
+  auto fraction = [&](int count, double r) { return count * M_PI * r * r / region; };
+  auto refused = [&](const std::string& rest) {
+    Registry registry;
+    register_builtin_plugins(registry);
+    try {
+      read_case_text("timestep 1e-4\nsource fill_region xlo 0 xhi 0.1 ylo 0 yhi 0.1 " + rest + "\nrun 1\n", "t.case", {},
+                     registry);
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.where().line, 2);
+      EXPECT_EQ(rest.substr(6, e.where().word.size()), e.where().word) << "points at the count: " << e.what();
+      EXPECT_NE(e.message().find("of the region by their bounding circles"), std::string::npos) << e.what();
+      return true;
+    }
+    return false;
+  };
+  // Equal circles at random, 100 or more: the jamming bound 0.547.
+  EXPECT_LT(fraction(435, 0.002), 0.5470735);
+  EXPECT_FALSE(refused("count 435 radii 0.002"));
+  EXPECT_GT(fraction(436, 0.002), 0.5470735);
+  EXPECT_TRUE(refused("count 436 radii 0.002"));
+  // The same count on a hexagonal lattice: only pi / sqrt 12 bounds it.
+  EXPECT_FALSE(refused("count 436 radii 0.002 pattern hexagonal"));
+  EXPECT_GT(fraction(723, 0.002), M_PI / std::sqrt(12.0));
+  EXPECT_TRUE(refused("count 723 radii 0.002 pattern hexagonal"));
+  // A mixture (half of radius 0.01, half 0.005): only the region's area bounds it.
+  const double mean = M_PI * (0.01 * 0.01 + 0.005 * 0.005) / 2;
+  EXPECT_LT(50 * mean, region);
+  EXPECT_FALSE(refused("count 50 radii 0.01,0.005 fractions 1,1"));
+  EXPECT_GT(51 * mean, region);
+  EXPECT_TRUE(refused("count 51 radii 0.01,0.005 fractions 1,1"));
 }
 
 }  // namespace
