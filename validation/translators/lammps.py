@@ -160,6 +160,29 @@ def _wall_side(wall: dict):
     return None
 
 
+def _granular_walls(model: dict, add, group: str, kn, gn, kt, tdamp, mu):
+    """The model's walls as LAMMPS granular walls acting on `group`, each line given to `add`;
+    returns (fix id, wall) of the floor, whose contacts are dumped, or None."""
+    floor_fix = None
+    # granular wall: tangential damping is given as a fraction of the normal dashpot
+    wall_law = (f"granular hooke {_num(kn)} {_num(gn)} damping mass_velocity "
+                f"tangential linear_history {_num(kt)} {1.0 if tdamp else 0.0} {_num(mu)} "
+                "limit_damping")
+    for k, w in enumerate(model.get("walls", [])):
+        fid = f"wall{k}"
+        side = _wall_side(w)
+        extra = ""
+        if w.get("name") == "floor" and floor_fix is None:
+            floor_fix, extra = (fid, w), " contacts"
+        if side is not None:
+            add(f"fix {fid} {group} wall/gran {wall_law} {side[0]} {side[1]} {side[2]}{extra}")
+        else:
+            (px, py), (nx, ny) = w["point"], w["normal"]
+            add(f"region {fid}r plane {_num(px)} {_num(py)} 0 {_num(nx)} {_num(ny)} 0 side in")
+            add(f"fix {fid} {group} wall/gran/region {wall_law} region {fid}r{extra}")
+    return floor_fix
+
+
 def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
                rolling_friction: float = 0.0, polygons: str = "disc",
                spheres: int = 12) -> list[str]:
@@ -220,23 +243,7 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     add("fix integ all nve/sphere disc")
     add("fix twod all enforce2d")
 
-    floor_fix = None
-    # granular wall: tangential damping is given as a fraction of the normal dashpot
-    wall_law = (f"granular hooke {_num(kn)} {_num(gn)} damping mass_velocity "
-                f"tangential linear_history {_num(kt)} {1.0 if tdamp else 0.0} {_num(mu)} "
-                "limit_damping")
-    for k, w in enumerate(model.get("walls", [])):
-        fid = f"wall{k}"
-        side = _wall_side(w)
-        extra = ""
-        if w.get("name") == "floor" and floor_fix is None:
-            floor_fix, extra = (fid, w), " contacts"
-        if side is not None:
-            add(f"fix {fid} all wall/gran {wall_law} {side[0]} {side[1]} {side[2]}{extra}")
-        else:
-            (px, py), (nx, ny) = w["point"], w["normal"]
-            add(f"region {fid}r plane {_num(px)} {_num(py)} 0 {_num(nx)} {_num(ny)} 0 side in")
-            add(f"fix {fid} all wall/gran/region {wall_law} region {fid}r{extra}")
+    floor_fix = _granular_walls(model, add, "all", kn, gn, kt, tdamp, mu)
 
     if sample > 0:
         add(f"dump traj all custom {sample} {_DUMP}/traj.dump i_pid x y vx vy omegaz")
@@ -501,6 +508,33 @@ def _read_dump(path: pathlib.Path):
             yield step, cols, rows
 
 
+def _write_trajectory(out: pathlib.Path, traj: dict) -> None:
+    """out/trajectory.csv from {(step, id): [x, y, vx, vy, omega]}, sorted by step, then id."""
+    with open(out / "trajectory.csv", "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["step", "id", "x", "y", "vx", "vy", "omega"])
+        for (step, pid) in sorted(traj):
+            wr.writerow([step, pid] + traj[(step, pid)])
+
+
+def _write_final(out: pathlib.Path, final: list) -> None:
+    """out/final.csv from (id, x, y, radius, vx, vy) rows, sorted by id."""
+    final.sort()
+    with open(out / "final.csv", "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["id", "x", "y", "radius", "vx", "vy"])
+        wr.writerows(final)
+
+
+def _write_floor(out: pathlib.Path, floor: list) -> None:
+    """out/floor.csv from (x, fn) rows: where a contact touches the floor, the force it receives."""
+    with open(out / "floor.csv", "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(["x", "fn"])
+        for cx, fn in floor:
+            wr.writerow([_FMT % cx, _FMT % fn])
+
+
 def read_results(directory: pathlib.Path) -> None:
     directory = pathlib.Path(directory)
     dd, out = directory / _DUMP, directory / "out"
@@ -533,11 +567,7 @@ def read_results(directory: pathlib.Path) -> None:
             for r in rows:
                 pid, vals = state(cols, r)
                 traj[(step, pid)] = vals
-    with open(out / "trajectory.csv", "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["step", "id", "x", "y", "vx", "vy", "omega"])
-        for (step, pid) in sorted(traj):
-            wr.writerow([step, pid] + traj[(step, pid)])
+    _write_trajectory(out, traj)
 
     final = []
     for _, cols, rows in _read_dump(dd / "last.dump"):
@@ -545,11 +575,7 @@ def read_results(directory: pathlib.Path) -> None:
             pid, vals = state(cols, r)
             # the model radius (LAMMPS holds the same number for discs, printed rounded)
             final.append((pid, vals[0], vals[1], repr(meta["radius"][pid]), vals[2], vals[3]))
-    final.sort()
-    with open(out / "final.csv", "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["id", "x", "y", "radius", "vx", "vy"])
-        wr.writerows(final)
+    _write_final(out, final)
 
     floor = []
     if meta["floor_normal"] is not None:
@@ -579,8 +605,4 @@ def read_results(directory: pathlib.Path) -> None:
                     # receives, pressing down (against the normal) positive
                     floor.append((cx, fx * nx + fy * ny))
         floor.sort()
-    with open(out / "floor.csv", "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["x", "fn"])
-        for cx, fn in floor:
-            wr.writerow([_FMT % cx, _FMT % fn])
+    _write_floor(out, floor)

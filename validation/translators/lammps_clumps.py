@@ -65,12 +65,12 @@ atom_style sphere + fix rigid/small molecule + fix enforce2d; the contact law is
 """
 from __future__ import annotations
 
-import csv
 import json
 import math
 import pathlib
 
-from .lammps import _DUMP, _FMT, _argv, _insertion_schedule, _num, _read_dump, _wall_side
+from .lammps import (_DUMP, _FMT, _argv, _granular_walls, _insertion_schedule, _num, _read_dump, _write_final,
+                     _write_floor, _write_trajectory)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -215,22 +215,8 @@ def write_clump_deck(model: dict, directory: pathlib.Path, processes: int,
         # mass, so the body gets m g and no torque
         add(f"fix grav all gravity {_num(gmag)} vector {_num(gx / gmag)} {_num(gy / gmag)} 0")
 
-    floor_fix = None
-    wall_law = (f"granular hooke {_num(kn)} {_num(gn)} damping mass_velocity "
-                f"tangential linear_history {_num(kt)} {1.0 if tdamp else 0.0} {_num(mu)} "
-                "limit_damping")
-    for k, w in enumerate(model.get("walls", [])):
-        fid = f"wall{k}"
-        side = _wall_side(w)
-        extra = ""
-        if w.get("name") == "floor" and floor_fix is None:
-            floor_fix, extra = (fid, w), " contacts"
-        if side is not None:
-            add(f"fix {fid} contact wall/gran {wall_law} {side[0]} {side[1]} {side[2]}{extra}")
-        else:
-            (px, py), (nx, ny) = w["point"], w["normal"]
-            add(f"region {fid}r plane {_num(px)} {_num(py)} 0 {_num(nx)} {_num(ny)} 0 side in")
-            add(f"fix {fid} contact wall/gran/region {wall_law} region {fid}r{extra}")
+    # the walls act on the contact discs only (group contact: no ballast atom)
+    floor_fix = _granular_walls(model, add, "contact", kn, gn, kt, tdamp, mu)
     # after the walls: evaporate's deletion happens before the step's forces
     add(f"fix gone all evaporate {every} 1000000000 gone 30 molecule yes")
     add("thermo_style custom step atoms")   # no temperature: rigid bodies remove its dofs
@@ -332,22 +318,14 @@ def read_clump_results(dd: pathlib.Path, out: pathlib.Path, meta: dict) -> None:
             traj[(step, pid)] = vals
     for step, pid, vals in rows(end):
         traj[(step, pid)] = vals
-    with open(out / "trajectory.csv", "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["step", "id", "x", "y", "vx", "vy", "omega"])
-        for (step, pid) in sorted(traj):
-            wr.writerow([step, pid] + traj[(step, pid)])
+    _write_trajectory(out, traj)
 
     final = []
     if end:
         for _, pid, v in rows(end):
             # radius: the polygon's equal-area radius, as polydem's side writes it
             final.append((pid, v[0], v[1], repr(meta["radius"][pid]), v[2], v[3]))
-    final.sort()
-    with open(out / "final.csv", "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["id", "x", "y", "radius", "vx", "vy"])
-        wr.writerows(final)
+    _write_final(out, final)
 
     floor = []
     if meta["floor_normal"] is not None and (dd / "floor.dump").exists():
@@ -361,8 +339,4 @@ def read_clump_results(dd: pathlib.Path, out: pathlib.Path, meta: dict) -> None:
                 if flag != 0.0:
                     floor.append((cx, fx * nx + fy * ny))
         floor.sort()
-    with open(out / "floor.csv", "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(["x", "fn"])
-        for cx, fn in floor:
-            wr.writerow([_FMT % cx, _FMT % fn])
+    _write_floor(out, floor)
