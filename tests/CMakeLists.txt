@@ -135,13 +135,14 @@ add_test(NAME Docs.PluginsListIsGenerated
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/plugins_doc.py --check --polydem $<TARGET_FILE:polydem>)
 
 # The Python module's tests (pytest; tests/python/), one CTest test per file, label `python`:
-# each checks the module against `polydem run` of the same case. The sanitizer presets build no
+# each checks the module against `polydem run` of the same case. --confcutdir: no conftest.py of
+# a folder above the tests (a stray one in /tmp, say) is loaded. The sanitizer presets build no
 # module (an instrumented extension cannot load into Debian's uninstrumented interpreter).
 if(POLYDEM_PYTHON)
   foreach(name same_bits errors state_and_commands interrupt_and_resume examples)
     add_test(NAME Python.${name}
              COMMAND ${POLYDEM_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
-                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+                     --confcutdir=${CMAKE_CURRENT_SOURCE_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(Python.${name} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${POLYDEM_PYTHON_DIR};POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 600 LABELS python)
   endforeach()
