@@ -153,11 +153,7 @@ RunOptions parse_run(int argc, char** argv) {
   }
   if (o.case_path.empty()) usage_error("'run' needs a case file");
   if (o.threads == 0) o.threads = std::max(1u, boost::thread::hardware_concurrency());
-  if (o.out_dir.empty()) {
-    std::string stem = o.case_path.substr(o.case_path.find_last_of('/') + 1);
-    if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".case") stem.resize(stem.size() - 5);
-    o.out_dir = "out/" + stem;
-  }
+  if (o.out_dir.empty()) o.out_dir = default_out_dir(o.case_path);
   return o;
 }
 

@@ -97,11 +97,17 @@ class Reader {
     }
   }
 
+  // A file a line names (plugin load, include, read_checkpoint): as given when found from the
+  // current folder, else beside the file being read.
+  std::string resolve(const std::string& path) const {
+    if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path)) return base_dir_ + "/" + path;
+    return path;
+  }
+
   // `include PATH`: PATH's lines, read here as if they stood in this file, each error and command
   // located at PATH's line. A file that includes itself, directly or not, is refused.
   void include(const Word& word) {
-    std::string path = word.text;
-    if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path)) path = base_dir_ + "/" + path;
+    const std::string path = resolve(word.text);
     struct stat st;
     std::ifstream in(path);
     if (!in || stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
@@ -132,8 +138,7 @@ class Reader {
   void read_checkpoint(const Word& command, const Word& word) {
     if (bodies_made_) fail(&command, "read_checkpoint replaces every body and wall: put it before any source or boundary line");
     if (read_checkpoint_) fail(&command, "a second read_checkpoint; a case takes its world from one checkpoint");
-    std::string path = word.text;
-    if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path)) path = base_dir_ + "/" + path;
+    const std::string path = resolve(word.text);
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(&word, "read_checkpoint: cannot read '" + word.text + "'" + (exists(path) ? "" : ": no such file"));
     std::stringstream bytes;
@@ -348,9 +353,7 @@ class Reader {
       if (words.size() < 2 || words[1].text != "load")
         fail(words.size() < 2 ? &words[0] : &words[1], "expected 'plugin load PATH'");
       expect_count(words, 3, "plugin load PATH");
-      std::string path = words[2].text;
-      if (!path.empty() && path[0] != '/' && !exists(path) && exists(base_dir_ + "/" + path))
-        path = base_dir_ + "/" + path;
+      const std::string path = resolve(words[2].text);
       try {
         if (!registry_.load_library(path))
           registry_.note(name_ + ":" + std::to_string(line_no_) + ": plugin library '" + words[2].text +

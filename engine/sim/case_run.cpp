@@ -10,6 +10,12 @@
 
 namespace polydem {
 
+std::string default_out_dir(const std::string& case_path) {
+  std::string stem = case_path.substr(case_path.find_last_of('/') + 1);
+  if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".case") stem.resize(stem.size() - 5);
+  return "out/" + stem;
+}
+
 CaseRun::CaseRun(const Registry& registry, CaseScript script, const CaseRunOptions& options,
                  const std::function<void(const std::string&)>& warn)
     : options_(options), script_(std::move(script)), checkpoints_(options.out_dir), warn_(warn) {
@@ -23,7 +29,9 @@ CaseRun::CaseRun(const Registry& registry, CaseScript script, const CaseRunOptio
   // Checkpoints describe the script's course; steps of the caller's own would make one that no
   // resume of the script reproduces (extra_steps() says so once).
   sim_->checkpoint = [this](const Simulation& s) {
-    if (!off_script_) last_checkpoint_ = checkpoints_.write(s, script_);
+    if (off_script_) return;
+    last_checkpoint_ = checkpoints_.write(s, script_);
+    last_checkpoint_step_ = s.world().step;
   };
   if (options_.resume) {
     LoadedCheckpoint loaded;
@@ -65,9 +73,12 @@ void CaseRun::run_script(RunMonitor* monitor) {
   // (read_checkpoint). Only of the script's own course, after a step, and when the case ends
   // with its 'run' line: a checkpoint is taken in a run command, and --resume requires one.
   const bool ends_in_a_run = !script_.commands.empty() && script_.commands.back().type == CommandType::Run;
-  if (!pending_ && !off_script_ && ends_in_a_run && sim_->steps_run() > 0) {
+  // (The last step's may be written already, by checkpoint_every.)
+  if (!pending_ && !off_script_ && ends_in_a_run && sim_->steps_run() > 0 &&
+      last_checkpoint_step_ != sim_->world().step) {
     try {
       last_checkpoint_ = checkpoints_.write(*sim_, script_);
+      last_checkpoint_step_ = sim_->world().step;
     } catch (const std::exception& e) {
       if (warn_) warn_(std::string("the end-of-run checkpoint could not be written: ") + e.what());
     }

@@ -31,6 +31,9 @@ struct NoCheckpoint : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// out/<case name without .case>: where a run writes when no --out (or out=) is given.
+std::string default_out_dir(const std::string& case_path);
+
 struct CaseRunOptions {
   unsigned threads = 1;
   std::string out_dir;
@@ -103,6 +106,7 @@ class CaseRun {
   bool observers_finished_ = false;
   std::int64_t resumed_from_step_ = -1;
   std::string resumed_from_, last_checkpoint_, stale_moved_to_;
+  std::int64_t last_checkpoint_step_ = -1;  // the step last_checkpoint_ holds
   std::size_t stale_removed_ = 0;
   std::function<void(const std::string&)> warn_;
 };

@@ -71,12 +71,6 @@ Variables variables_of(const py::dict& vars) {
 constexpr const char* kParticleArrays[] = {"ids",    "positions", "angles", "velocities", "angular_velocities", "forces",
                                             "torques", "radii",    "masses", "inertias",   "size_classes",       "pour_times"};
 
-std::string default_out(const std::string& name) {
-  std::string stem = name.substr(name.find_last_of('/') + 1);
-  if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".case") stem.resize(stem.size() - 5);
-  return "out/" + stem;
-}
-
 }  // namespace
 
 class PySimulation {
@@ -101,7 +95,7 @@ class PySimulation {
     CaseRunOptions options;
     options.threads = threads.value_or(std::max(1u, boost::thread::hardware_concurrency()));
     if (options.threads < 1 || options.threads > 1024) throw py::value_error("threads: from 1 to 1024");
-    options.out_dir = out.value_or(default_out(name));
+    options.out_dir = out.value_or(default_out_dir(name));
     options.resume = resume;
     options.checkpoint_every = checkpoint_every.value_or(-1);
     try {

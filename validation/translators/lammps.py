@@ -160,6 +160,16 @@ def _wall_side(wall: dict):
     return None
 
 
+def _deck_head(add, atom_style: str) -> None:
+    """The first lines of every deck: SI units, 2D, the atom style, a plane of processors."""
+    add("units si")
+    add("dimension 2")
+    add(atom_style)
+    add("atom_modify map array")
+    add("boundary f f p")
+    add("processors * * 1")
+
+
 def _granular_walls(model: dict, add, group: str, kn, gn, kt, tdamp, mu):
     """The model's walls as LAMMPS granular walls acting on `group`, each line given to `add`;
     returns (fix id, wall) of the floor, whose contacts are dumped, or None."""
@@ -216,12 +226,7 @@ def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
     L = []
     add = L.append
     add("# written by polydem validation/translators/lammps.py")
-    add("units si")
-    add("dimension 2")
-    add("atom_style sphere")
-    add("atom_modify map array")
-    add("boundary f f p")
-    add("processors * * 1")
+    _deck_head(add, "atom_style sphere")
     add("comm_modify vel yes")    # granular pair styles need ghost velocities
     add(f"region box block {_num(dom['xlo'])} {_num(dom['xhi'])} "
         f"{_num(dom['ylo'])} {_num(dom['yhi'])} {_num(-rmax)} {_num(rmax)}")
@@ -425,13 +430,8 @@ def _write_body_deck(model: dict, directory: pathlib.Path, processes: int) -> li
     L = []
     add = L.append
     add("# written by polydem validation/translators/lammps.py (polygons=body)")
-    add("units si")
-    add("dimension 2")
     nmax = max((len(_body_shape(p)[0]) for p in parts), default=3)
-    add(f"atom_style body rounded/polygon 3 {max(nmax, 3)}")
-    add("atom_modify map array")
-    add("boundary f f p")
-    add("processors * * 1")
+    _deck_head(add, f"atom_style body rounded/polygon 3 {max(nmax, 3)}")
     add("comm_modify vel yes")
     add(f"region box block {_num(dom['xlo'])} {_num(dom['xhi'])} "
         f"{_num(dom['ylo'])} {_num(dom['yhi'])} -0.5 0.5")

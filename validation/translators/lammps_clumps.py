@@ -69,7 +69,7 @@ import json
 import math
 import pathlib
 
-from .lammps import (_DUMP, _FMT, _argv, _granular_walls, _insertion_schedule, _num, _read_dump, _write_final,
+from .lammps import (_DUMP, _FMT, _argv, _deck_head, _granular_walls, _insertion_schedule, _num, _read_dump, _write_final,
                      _write_floor, _write_trajectory)
 
 
@@ -186,12 +186,7 @@ def write_clump_deck(model: dict, directory: pathlib.Path, processes: int,
     L = []
     add = L.append
     add(f"# written by polydem validation/translators/lammps.py (polygons=clump, spheres={spheres})")
-    add("units si")
-    add("dimension 2")
-    add("atom_style sphere")
-    add("atom_modify map array")
-    add("boundary f f p")
-    add("processors * * 1")
+    _deck_head(add, "atom_style sphere")
     # ghosts must hold every atom of a body a process touches: cutoff beyond a body's diameter
     add(f"comm_modify vel yes cutoff {_num(2 * extent + 2 * rdisc + skin)}")
     add(f"region box block {box(4)} {_num(-extent)} {_num(extent)}")
