@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The avx2 build (cmake -DPOLYDEM_SIMD=avx2) must give the same bits as the portable sse2 build:
 # builds it in build-avx2/ beside the README's build/ and runs the same cases in both, on 2
-# threads, comparing the state hash and the bytes of every file the runs write (summary.json
-# aside, which holds timings). Exits 1 on any difference. On a CPU without AVX2 there is nothing
-# to compare, and it says so. About 3 minutes on 2 cores, most of it the build.
+# threads, comparing the state hash and the bytes of the files the runs write (those that hold
+# timings, the date or the command line aside: summary.json, log.polydem, checkpoints).
+# Exits 1 on any difference. On a CPU without AVX2 there is nothing to compare, and it says so.
+# About 3 minutes on 2 cores, most of it the build.
 #   .ci/simd_identity.sh            (after the README's build; CI runs it)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,9 +31,12 @@ for case in heptagons_in_box discs_in_box; do
     echo "simd_identity: $case: state hash $sse2 (sse2) against $avx2 (avx2)" >&2
     status=1
   fi
+  # The files the run writes at the top of its directory. Left out: summary.json and log.polydem,
+  # which hold timings, the date and the command line; the checkpoint/ directory, whose files
+  # carry the stage timers (the state in them is what the state hash compares); the lock.
   for f in "$work/build/$case"/*; do
     name=$(basename "$f")
-    [ "$name" = summary.json ] && continue
+    case "$name" in summary.json|log.polydem|checkpoint) continue ;; esac
     cmp -s "$f" "$work/build-avx2/$case/$name" || { echo "simd_identity: $case: $name differs" >&2; status=1; }
   done
   if [ $status -eq 0 ]; then echo "simd_identity: $case: same state hash ($sse2) and the same files from sse2 and avx2"; fi
