@@ -22,7 +22,7 @@ def main():
     parser.add_argument("--processes", type=int, default=1, help="MPI ranks (LAMMPS, LIGGGHTS) or threads (YADE)")
     parser.add_argument("--polygons", choices=["disc", "body", "clump"], default="disc",
                         help="polygons as equal-area discs (every code), body/rounded/polygon (LAMMPS), or rigid "
-                             "clumps of --spheres discs (LAMMPS, YADE)")
+                             "clumps of --spheres discs (LAMMPS, YADE, LIGGGHTS)")
     parser.add_argument("--spheres", type=int, default=12, help="discs per clump (--polygons clump)")
     parser.add_argument("model")
     parser.add_argument("dir")
@@ -32,8 +32,8 @@ def main():
         sys.exit(f"translate.py: {args.model} is not a polydem model, version 1")
     if args.polygons == "body" and args.to != "lammps":
         sys.exit("translate.py: --polygons body is LAMMPS's")
-    if args.polygons == "clump" and args.to not in ("lammps", "yade"):
-        sys.exit("translate.py: --polygons clump is written for LAMMPS and YADE")
+    if args.polygons == "clump" and args.to not in ("lammps", "yade", "liggghts"):
+        sys.exit("translate.py: --polygons clump is written for LAMMPS, YADE and LIGGGHTS")
     extra = {}
     if args.polygons != "disc":
         extra["polygons"] = args.polygons

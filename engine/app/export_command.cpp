@@ -38,7 +38,7 @@ law is 'hooke ... damping GAMMA_N', its walls are 'box' (and 'drain'), and its s
 fill_region, particle or point_source.
   --polygons disc   polygons become discs of equal area (default; every code)
   --polygons body   LAMMPS: body/rounded/polygon, LAMMPS's own polygons (another contact law)
-  --polygons clump  LAMMPS and YADE: each polygon a rigid clump of --spheres N discs (default 12)
+  --polygons clump  LAMMPS, YADE and LIGGGHTS: each polygon a rigid clump of --spheres N discs (default 12)
                     inside its outline, with its exact mass, centroid and inertia
   --processes P     MPI ranks or threads the deck is written for (default 1)
   --sample-every K  every code writes every particle's state every K steps (default: end only)
@@ -123,8 +123,8 @@ int export_command(int argc, char** argv) {
     export_usage("unknown format '" + format + "'; formats are json, lammps, liggghts, yade");
   if (case_path.empty() || dir.empty()) export_usage("needs CASE and DIR");
   if (polygons == "body" && format != "lammps") export_usage("--polygons body is LAMMPS's (--to lammps)");
-  if (polygons == "clump" && format != "lammps" && format != "yade")
-    export_usage("--polygons clump is written for LAMMPS and YADE (--to lammps or --to yade)");
+  if (polygons == "clump" && format != "lammps" && format != "yade" && format != "liggghts")
+    export_usage("--polygons clump is written for LAMMPS, YADE and LIGGGHTS (--to lammps, yade or liggghts)");
 
   Registry registry;
   register_builtin_plugins(registry);

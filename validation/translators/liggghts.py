@@ -184,10 +184,19 @@ def _create_lines(p: dict) -> list[str]:
 
 
 def write_deck(model: dict, directory: pathlib.Path, processes: int = 1,
-               rolling_friction: float = 0.0) -> list[str]:
+               rolling_friction: float = 0.0, polygons: str = "disc",
+               spheres: int = 12) -> list[str]:
+    """polygons: "disc" (a polygon runs as its equal-area disc, this module's docstring) or
+    "clump" (a rigid body of `spheres` spheres, liggghts_clumps.py)."""
     directory = pathlib.Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     (directory / MODEL_COPY).write_text(json.dumps(model))
+    from .liggghts_clumps import META, write_clump_deck
+    if polygons == "clump":
+        return write_clump_deck(model, directory, processes, rolling_friction, int(spheres))
+    if polygons != "disc":
+        raise ValueError(f"liggghts translator: polygons={polygons!r}; use 'disc' or 'clump'")
+    (directory / META).unlink(missing_ok=True)  # a clump deck's, written here before
 
     c = model["contact"]
     if c.get("model", "hooke") != "hooke":
@@ -363,6 +372,9 @@ def _inside(p: dict, dom: dict) -> bool:
 
 def read_results(directory: pathlib.Path) -> None:
     directory = pathlib.Path(directory)
+    from .liggghts_clumps import META, read_clump_results
+    if (directory / META).exists():
+        return read_clump_results(directory)
     model = json.loads((directory / MODEL_COPY).read_text())
     steps = int(model["steps"])
     dom = model["domain"]
