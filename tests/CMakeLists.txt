@@ -114,17 +114,23 @@ add_test(NAME Validation.DipTiny
 add_test(NAME Validation.DipWhereTiny
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_dip_where_tiny.py
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/dip_where_tiny)
-set_tests_properties(Validation.DipTiny Validation.DipWhereTiny PROPERTIES
+# The heap_polygons suite's pipeline: 2 seeds of 150 heptagons in polydem and as clumps in LAMMPS
+# and YADE; its rows, records and resumption (not the agreement, which 150 grains cannot judge).
+add_test(NAME Validation.HeapPolygonsTiny
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_heap_polygons_tiny.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation/heap_polygons_tiny)
+set_tests_properties(Validation.DipTiny Validation.DipWhereTiny Validation.HeapPolygonsTiny PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 1200 LABELS validation RUN_SERIAL TRUE)
 # Issue 30's clumps: a convex polygon as overlapping discs for the peers, against references the
 # test computes (closed-form medial axes, Monte-Carlo areas, brute-force distances); a few seconds.
 add_test(NAME Validation.ClumpGeometry COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_clumps.py)
 # Issue 30's clumps in the peers: 20 heptagons exported as rigid clumps of 12 discs, poured by
-# LAMMPS (fix rigid/small) and YADE (clumps) until at rest, checked against the model (count,
-# plane, mass and inertia, the floor carrying the weight). About 15 s each.
+# LAMMPS (fix rigid/small), YADE (clumps) and LIGGGHTS (fix multisphere) until at rest, checked
+# against the model (count, plane, mass and inertia, the floor carrying the weight). About 15 s each.
 add_test(NAME Validation.LammpsClumps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_lammps_clumps.py)
 add_test(NAME Validation.YadeClumps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_yade_clumps.py)
-set_tests_properties(Validation.LammpsClumps Validation.YadeClumps PROPERTIES
+add_test(NAME Validation.LiggghtsClumps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_liggghts_clumps.py)
+set_tests_properties(Validation.LammpsClumps Validation.YadeClumps Validation.LiggghtsClumps PROPERTIES
   ENVIRONMENT "POLYDEM=$<TARGET_FILE:polydem>" TIMEOUT 600 LABELS validation)
 # The validation's copy of polydem for its long runs loads nothing from build/ (a few seconds).
 add_test(NAME Validation.FrozenBinary COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_freeze_polydem.py)

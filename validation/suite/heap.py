@@ -1,4 +1,4 @@
-"""Suites heap_discs and heap_polygons: a heap poured from a point source in every code.
+"""Suite heap_discs: a disc heap poured from a point source in every code.
 
 heap_discs: the same polydisperse disc heap in every code (one export per seed). Per run: the
 floor contacts as the dip study takes them (profiles.py): centred on the load centre, scaled by
@@ -12,12 +12,9 @@ reported (their differences are documented in validation/README.md). The angle i
 mean with its standard error. The plot and profiles.csv keep the 3-bin smoothed p / max p
 against x / R, for the eye.
 
-heap_polygons: polydem's heptagon heap (overlap-area law) against the peers running its export
-as discs of equal area with the hooke law of heap_discs. The differences are the finding: the
-rows report them (pass means the run worked), they are not a test of agreement.
+heap_polygons (heap_polygons.py) uses this module's measurement, rest rows and plots.
 """
 import math
-import re
 import statistics
 
 from . import profiles
@@ -56,6 +53,9 @@ def measure(run_dir, model):
         raise ValueError(f"{run_dir / 'out' / 'final.csv'}: particle ids not in the model: {strays[:5]}")
     g = -model["gravity"][1]
     weight = g * sum(mass[int(r["id"])] for r in final)
+    if not (shape and math.isfinite(shape["half_width"])):
+        raise ValueError(f"{run_dir / 'out' / 'final.csv'}: no heap's flanks to fit (the {len(particles)} grains left "
+                         f"lie {shape['height'] if shape else 0:.3g} m high at most): too few grains for a heap")
     ps = smooth(p, 1)
     peak = max(ps)
     u = [(xk - shape["centre"]) / shape["half_width"] for xk in x]
@@ -123,10 +123,9 @@ def compare(per_code, codes, case):
     return results
 
 
-def checks(per_code, polydem_dirs, models, case, tolerance):
-    """Per-run sanity rows: the floor carries the weight of what stayed (the heap is at rest:
-    within `tolerance`, as a few grains may still roll or bounce), and the shared binning
-    reproduces polydem's own probe."""
+def rest_rows(per_code, case, tolerance):
+    """Per code, its worst run at rest: the floor carries the weight of what stayed (within
+    `tolerance`, as a few grains may still roll or bounce), and the median grain is still."""
     results = []
     for code, runs in per_code.items():
         worst = max(abs(m["floor_force"] / m["weight"] - 1) for m in runs)
@@ -135,26 +134,35 @@ def checks(per_code, polydem_dirs, models, case, tolerance):
         worst = max(m["agitation"] for m in runs)
         results.append({"case": case, "code": code, "metric": "median_kinetic_energy_over_mgd_worst", "value": worst,
                         "reference": 0.0, "tolerance": AGITATION, "pass": bool(worst <= AGITATION)})
-    worst = 0.0
-    for run_dir, model in zip(polydem_dirs, models):
-        probe = read_csv(run_dir / "raw" / "base_pressure.csv")
-        floor = [(r["x"], r["fn"]) for r in read_csv(run_dir / "out" / "floor.csv")]
-        wall = next(w for w in model["walls"] if w["name"] == "floor")
-        _, p = bin_floor_contacts(floor, wall["extent"][0], wall["extent"][1], BIN)
-        scale = max(r["p"] for r in probe)
-        worst = max([worst] + [abs(a - r["p"]) / scale for a, r in zip(p, probe)] + [float(len(p) != len(probe))])
-    results.append({"case": case, "code": "polydem", "metric": "shared_binning_vs_probe", "value": worst,
-                    "reference": 0.0, "tolerance": 1e-12, "pass": bool(worst <= 1e-12)})
-    # The peers run the exported plan, which assumes every first placement try succeeds. If the
-    # source found its spot taken and tried again, its random stream moved on, and every later
-    # particle polydem poured differs from the peers' (size, place): the codes ran different heaps.
-    mismatched = 0
-    for run_dir, model in zip(polydem_dirs, models):
-        first = pour_mismatch(run_dir, model)
-        mismatched += first is not None
-    results.append({"case": case, "code": "polydem", "metric": "runs_pouring_other_particles_than_exported",
-                    "value": mismatched, "reference": 0, "tolerance": 0, "pass": mismatched == 0})
     return results
+
+
+def polydem_checks(run_dir, model):
+    """What polydem's run adds to its measurement: the largest difference between the shared
+    binning of its floor contacts and its own base_pressure probe, over the probe's largest bin
+    (1 when the bins do not line up), and the first particle it poured off the exported plan."""
+    probe = read_csv(run_dir / "raw" / "base_pressure.csv")
+    floor = [(r["x"], r["fn"]) for r in read_csv(run_dir / "out" / "floor.csv")]
+    wall = next(w for w in model["walls"] if w["name"] == "floor")
+    _, p = bin_floor_contacts(floor, wall["extent"][0], wall["extent"][1], BIN)
+    scale = max(r["p"] for r in probe)
+    worst = max(abs(a - r["p"]) / scale for a, r in zip(p, probe)) if len(p) == len(probe) else 1.0
+    return {"probe_difference": worst, "first_particle_off_plan": pour_mismatch(run_dir, model)}
+
+
+def polydem_rows(runs, case):
+    """The shared binning reproduces polydem's own probe; every run poured the exported plan. The
+    peers run the plan, which assumes every first placement try succeeds: if the source found its
+    spot taken and tried again, its random stream moved on, and every later particle polydem
+    poured differs from the peers' (size, place): the codes ran different heaps."""
+    if not runs:
+        return []
+    worst = max(m["probe_difference"] for m in runs)
+    off_plan = sum(m["first_particle_off_plan"] is not None for m in runs)
+    return [{"case": case, "code": "polydem", "metric": "shared_binning_vs_probe", "value": worst,
+             "reference": 0.0, "tolerance": 1e-12, "pass": bool(worst <= 1e-12)},
+            {"case": case, "code": "polydem", "metric": "runs_pouring_other_particles_than_exported",
+             "value": off_plan, "reference": 0, "tolerance": 0, "pass": off_plan == 0}]
 
 
 def pour_mismatch(run_dir, model):
@@ -170,7 +178,10 @@ def pour_mismatch(run_dir, model):
         # that only while the first particle drained away: in 1 of 3 seeds of 1000 discs it
         # stayed, and the run was counted as pouring other particles (2026-12-20).
         steps = {0, 1} if r["pour_time"] == 0 else {round(r["pour_time"] / dt) + 1}
-        if p is None or abs(r["radius"] - p["radius"]) > 1e-12 * p["radius"] or p["step"] not in steps:
+        # particles.csv's radius is the bounding circle's, which the model gives a polygon beside
+        # its equal-area radius (the one the disc codes run).
+        radius = p.get("bounding_radius", p["radius"]) if p is not None else None
+        if p is None or abs(r["radius"] - radius) > 1e-12 * radius or p["step"] not in steps:
             return int(r["id"]) + 1
     return None
 
@@ -229,32 +240,20 @@ def findings(per_code, case):
     return "\n".join(lines)
 
 
-def hooke_twin(case_text, gamma):
-    """The polygon case with the disc suite's hooke law, for export (the peers' discs)."""
-    return re.sub(r"^force .*$", f"force       hooke kn 5e5 kt 142857.14285714286 damping {gamma} "
-                  "tangential_damping no friction 0.5", case_text, flags=re.M)
-
-
-def run_heap(directory, codes, processes, jobs, seeds, particles, polygons):
-    case = VALIDATION / "cases" / ("heap_polygons.case" if polygons else "heap_discs.case")
-    name = "heap_polygons" if polygons else "heap_discs"
-    per_code, runs, results, polydem_dirs, models = {}, [], [], [], []
+def run_discs(directory, codes, processes, jobs, seeds, particles):
+    case = VALIDATION / "cases" / "heap_discs.case"
+    name = "heap_discs"
+    per_code, runs, results = {}, [], []
     for seed in range(1, seeds + 1):
         variables = scaled_variables(particles, seed)
-        if polygons:
-            variables["steps"] = int(round(variables["steps"] * 3e-5 / 2e-5))
         run_dir = directory / f"seed{seed}"
-        export_case = case
-        if polygons:
-            run_dir.mkdir(parents=True, exist_ok=True)
-            export_case = run_dir / "heap_polygons_as_discs.case"
-            export_case.write_text(hooke_twin(case.read_text(), 3000))
-        model, outcome = run_everywhere(case, variables, run_dir, codes, processes, 0, jobs, label=f"{name} seed {seed}",
-                                        export_case=export_case)
+        model, outcome = run_everywhere(case, variables, run_dir, codes, processes, 0, jobs, label=f"{name} seed {seed}")
         for code in codes:
             if "error" not in outcome[code]:
                 try:
                     measured = measure(run_dir / code, model)
+                    if code == "polydem":
+                        measured.update(polydem_checks(run_dir / code, model))
                 except ValueError as e:  # the code's files disagree with its model: a failed run too
                     outcome[code]["error"] = str(e)
             runs.append({"case": f"{name}_seed{seed}", "code": code, **outcome[code]})
@@ -263,36 +262,15 @@ def run_heap(directory, codes, processes, jobs, seeds, particles, polygons):
                                 "reference": None, "tolerance": None, "pass": False, "error": outcome[code]["error"]})
                 continue
             per_code.setdefault(code, []).append(measured)
-        if "polydem" in per_code and "error" not in outcome.get("polydem", {"error": 1}):
-            polydem_dirs.append(run_dir / "polydem")
-            models.append(model)
     judged = seeds >= 3 and particles >= 1000
-    if polydem_dirs and not polygons:
-        results += checks(per_code, polydem_dirs, models, name, 0.02 if judged else 0.05)
-    if polygons:
-        for code, ms in per_code.items():
-            for metric in ("height", "half_width", "angle_deg"):
-                v = [m["shape"][metric] for m in ms]
-                results.append({"case": name, "code": code, "metric": metric + "_mean", "value": statistics.mean(v),
-                                "reference": None, "tolerance": None, "spread": statistics.stdev(v) if len(v) > 1 else 0,
-                                "pass": True, "reported": True})
-    else:
-        results += judge(compare(per_code, codes, name), judged)
+    results += rest_rows(per_code, name, 0.02 if judged else 0.05)
+    results += polydem_rows(per_code.get("polydem", []), name)
+    results += judge(compare(per_code, codes, name), judged)
     out = directory.parent
     write_profiles(out, per_code, "profiles.csv")
-    extra = {"findings": [findings(per_code, name)] + ([] if judged or polygons else [
+    extra = {"findings": [findings(per_code, name)] + ([] if judged else [
                  "Fewer than 3 seeds or 1000 particles: the agreement rows are reported, not judged "
                  "(`judged_pass` says what the full rule would say)."]),
              "plots": [plot(out, per_code, f"{name}: normalised base pressure, mean and spread over seeds",
                             "profiles.png")]}
     return results, runs, extra
-
-
-def run_discs(directory, codes, processes, jobs, seeds, particles):
-    return run_heap(directory, codes, processes, jobs, seeds, particles, polygons=False)
-
-
-def run_polygons(directory, codes, processes, jobs, seeds, particles):
-    # LAMMPS also runs the real polygons (body/rounded/polygon), beside its disc approximation.
-    codes = list(codes) + (["lammps_body"] if "lammps" in codes else [])
-    return run_heap(directory, codes, processes, jobs, seeds, particles, polygons=True)

@@ -4,6 +4,7 @@ in DIR/CODE/ and ends with the common files in DIR/CODE/out/."""
 import concurrent.futures
 import json
 import pathlib
+import re
 import shutil
 import sys
 import time
@@ -27,12 +28,24 @@ ANALYSE_ONLY = False
 
 # Codes run through another code's translator with options: LAMMPS with real polygons.
 VARIANTS = {"lammps_body": ("lammps", {"polygons": "body"})}
+_CLUMPS = re.compile(r"(lammps|yade|liggghts)_clump(\d*)")
+
+
+def variant(code):
+    """(translator, its write_deck options) of a code name: VARIANTS, or CODE_clump[N], the
+    code's deck with every polygon a rigid clump of N discs (12 if N is left out)."""
+    if code in VARIANTS:
+        return VARIANTS[code]
+    m = _CLUMPS.fullmatch(code)
+    if m:
+        return m.group(1), {"polygons": "clump", "spheres": int(m.group(2) or 12)}
+    return code, {}
 
 
 def run_code(code, case, variables, model, directory, processes):
     """One code's run; returns its wall seconds (start-up and output included, as a user sees)."""
     where = pathlib.Path(directory) / code
-    base, options = VARIANTS.get(code, (code, {}))
+    base, options = variant(code)
     if ANALYSE_ONLY:
         if not where.exists():
             raise RunFailed(f"--analyse-only: no earlier run in {where}")
