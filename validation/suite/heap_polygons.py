@@ -104,6 +104,8 @@ def run_one(code, variables, seed_dir, record_path, processes):
         if code == "polydem":
             measured.update(heap.polydem_checks(seed_dir / code, model))
     except (RunFailed, NotImplementedError, OSError, ValueError, KeyError, StopIteration) as e:
+        if runner.ANALYSE_ONLY:  # a run stopped before its end has no files to read: not a failure
+            return {"not_run": f"--analyse-only: no record, and the run in {seed_dir / code} cannot be read: {e}"}
         return {"error": str(e).strip() or type(e).__name__}
     record = {**key, "wall": wall, **measured}
     record_path.parent.mkdir(parents=True, exist_ok=True)
@@ -146,9 +148,9 @@ def run(directory, codes, processes, jobs, seeds, particles):
         for spheres in sorted({spheres_of(c) for c in codes}):
             export_seed(directory / f"seed{seed}", variables, spheres)
         tasks += [(seed, code, variables) for code in codes]
-    # The slow codes first, so that the two jobs end together.
+    # Seed by seed, so that a suite stopped early has whole seeds; in a seed the slow codes first.
     order = {c: k for k, c in enumerate(("yade_clump", "liggghts_clump", "lammps_clump", "lammps_body"))}
-    tasks.sort(key=lambda t: (order.get(re.sub(r"\d+$", "", t[1]), 9), t[0]))
+    tasks.sort(key=lambda t: (t[0], order.get(re.sub(r"\d+$", "", t[1]), 9)))
 
     def one(task):
         seed, code, variables = task
