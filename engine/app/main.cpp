@@ -31,20 +31,13 @@
 namespace polydem {
 namespace {
 
-const char* const kUsage = R"(polydem - a discrete-element engine for 2D convex polygons and discs
-
-usage:
+const char* const kRunUsage = R"(usage:
   polydem run CASE [--threads N] [--out DIR] [-var NAME VALUE]... [--check] [--quiet]
               [--checkpoint-every N] [--resume] [--share-passes auto|always]
-  polydem plugins [KIND]
-  polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
-  polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
-                [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always]
-                [--sort N] [--quiet]
-  polydem --help | --version
 
-run        executes the case file CASE (LAMMPS style: one command per line, '#' comments,
-           ${name} variables, 'run N' advances N steps)
+Executes the case file CASE (LAMMPS style: one command per line, '#' comments, ${name}
+variables, 'run N' advances N steps; docs/case_files.md lists the commands).
+
   --threads N, -t N
                   worker threads (default: all cores); results are bit-identical for any N
   --share-passes auto|always
@@ -67,7 +60,35 @@ run        executes the case file CASE (LAMMPS style: one command per line, '#' 
                   is skipped, saying so) and ends exactly as a run never stopped would: same
                   state_hash, same final.csv, same series. Give the same case, -var values and
                   --out; the thread count may differ. Refused if the case's commands changed;
-                  exit 1 if there is no checkpoint. A run without --resume deletes old ones.
+                  exit 1 if there is no checkpoint. A run without --resume moves the old ones
+                  aside, to DIR/checkpoint.earlier.K/; never deletes them.
+
+Every run writes into its output directory:
+  final.csv      id,x,y,angle,vx,vy,omega per particle in id order, round-trip exact
+  summary.json   particles, steps, threads, wall_seconds, particle_steps_per_second,
+                 stage_seconds, state_hash, status (finished, stopped or failed), ...
+  log.polydem    the command, the input echoed with variables substituted, thermo lines,
+                 warnings and the stage table
+and whatever the case's probes and outputs write.
+
+exit status: 0 done, 1 the case or the run failed (the message says where), 2 bad usage,
+3 stopped by SIGINT/SIGTERM (Ctrl-C) after a finished step, with every output written
+and a checkpoint to go on from with --resume (the message gives the command)
+)";
+
+const char* const kUsage = R"(polydem - a discrete-element engine for 2D convex polygons and discs
+
+usage:
+  polydem run CASE [--threads N] [--out DIR] [-var NAME VALUE]... [--check] [--quiet]
+              [--checkpoint-every N] [--resume] [--share-passes auto|always]
+  polydem plugins [KIND]
+  polydem export --to json|lammps|liggghts|yade CASE DIR [-var NAME VALUE]... [--processes P]
+  polydem bench [--shape heptagon|disc|N-gon] [--particles N] [--threads T] [--steps S]
+                [--warmup W] [--repeat R] [--save DIR | --from DIR] [--share-passes auto|always]
+                [--sort N] [--quiet]
+  polydem --help | --version
+
+run        executes the case file CASE ('polydem run --help' lists its options and outputs)
 plugins    lists every plugin of every kind (or of KIND: broadphase, narrowphase, force,
            integrator, source, boundary, probe, output) with parameters, units and defaults
 export     writes the case as a model every DEM code can run (DIR/model.json) and, with a
@@ -79,15 +100,7 @@ bench      times the full pipeline on a dense packing (default 4500 heptagons, 1
            the machine's cores; --save DIR (discs) also writes the settled packing and a case
            that times it (DIR/packing.csv, DIR/packing.case), which bench/vs_peers exports
 
-Every run writes into its output directory:
-  final.csv      id,x,y,angle,vx,vy,omega per particle in id order, round-trip exact
-  summary.json   particles, steps, threads, wall_seconds, particle_steps_per_second,
-                 stage_seconds, state_hash, ...
-and whatever the case's probes and outputs write.
-
-exit status: 0 done, 1 the case or the run failed (the message says where), 2 bad usage,
-3 stopped by SIGINT/SIGTERM (Ctrl-C) after a finished step, with every output written
-and a checkpoint to go on from with --resume (the message gives the command)
+exit status: 0 done, 1 failed (the message says where), 2 bad usage, 3 stopped by a signal
 )";
 
 struct RunOptions {
@@ -141,7 +154,7 @@ RunOptions parse_run(int argc, char** argv) {
     } else if (a == "--quiet" || a == "-q") {
       o.quiet = true;
     } else if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::cout << kRunUsage;
       std::exit(0);
     } else if (!a.empty() && a[0] == '-') {
       usage_error("unknown option '" + a + "'");

@@ -150,10 +150,16 @@ void Simulation::check_timestep() {
   const double stable = force_->stable_timestep(world_);
   if (world_.dt > stable && !warned_timestep_) {
     warned_timestep_ = true;
-    warn("timestep " + fmt(world_.dt) + " s is above the stable estimate " + fmt(stable) +
-         " s of the force law for the lightest particle; the run may blow up: lower 'timestep' "
-         "or the contact stiffness");
+    warn("timestep " + fmt(world_.dt) + " s is above the force law's " + stable_estimate() + " (step " +
+         std::to_string(world_.step) + "); the run may blow up: lower 'timestep' or the contact stiffness");
   }
+}
+
+std::string Simulation::stable_estimate() const {
+  std::size_t mobile = 0;
+  for (std::size_t i = 0; i < world_.bodies.size(); ++i) mobile += !world_.bodies.fixed(i);
+  return "stable estimate " + fmt(force_ ? force_->stable_timestep(world_) : 0.0) + " s for the lightest of the " +
+         std::to_string(mobile) + " particles present";
 }
 
 bool Simulation::run(long long steps, long long total_steps, RunMonitor* monitor, const SettleRule* settle) {
@@ -451,9 +457,8 @@ void Simulation::check_state() const {
     if (!what) continue;
     throw SimulationError("the run blew up: at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) +
                           " s) particle " + std::to_string(b.id[i]) + " has a non-finite " + what +
-                          ". Usually the time step is too large for the contact stiffness (stable estimate " +
-                          fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
-                          " s) or particles were created deeply overlapping; lower 'timestep'.",
+                          ". Usually the time step is too large for the contact stiffness (" + stable_estimate() +
+                          ") or particles were created deeply overlapping; lower 'timestep'.",
                           world_.step, b.id[i]);
   }
   check_overlaps();
@@ -482,8 +487,7 @@ void Simulation::check_domain() const {
                           std::to_string(world_.step) + " (t = " + fmt(world_.time) + " s) it is at (" +
                           fmt(x.x()) + ", " + fmt(x.y()) + "), more than ten times the walls' extent away from them. "
                           "If it fell past a floor's end, add 'boundary drain below Y'; if it was shot out, the "
-                          "time step is too large for the contacts (stable estimate " +
-                          fmt(force_ ? force_->stable_timestep(world_) : 0.0) + " s).",
+                          "time step is too large for the contacts (" + stable_estimate() + ").",
                           world_.step, b.id[i]);
   }
 }
@@ -509,8 +513,7 @@ void Simulation::check_overlaps() const {
     throw SimulationError("the run blew up: at step " + std::to_string(world_.step) + " (t = " + fmt(world_.time) +
                           " s) " + name(c.i) + " and " + name(c.j) + " " + what +
                           ". The contacts are far too soft for the load, or the time step too large for them "
-                          "(stable estimate " + fmt(force_ ? force_->stable_timestep(world_) : 0.0) +
-                          " s): raise the stiffness or lower 'timestep'.",
+                          "(" + stable_estimate() + "): raise the stiffness or lower 'timestep'.",
                           world_.step, b.id[small]);
   }
 }

@@ -192,6 +192,10 @@ class Simulation {
   void check_overlaps() const;
   void check_domain() const;
   void check_timestep();
+  // "stable estimate T s for the lightest of the N particles present": the force law's estimate
+  // for the particles present now, so that a warning and a later error (after more were poured)
+  // say why their numbers differ.
+  std::string stable_estimate() const;
 
   const Registry& registry_;
   TaskSystem& tasks_;

@@ -34,15 +34,21 @@ TEST(Cli, HelpAndVersion) {
   Result r = polydem("--help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.output.find("polydem run CASE"), std::string::npos);
-  EXPECT_NE(r.output.find("--threads"), std::string::npos);
-  EXPECT_NE(r.output.find("--checkpoint-every N"), std::string::npos);
-  EXPECT_NE(r.output.find("--resume"), std::string::npos);
-  // Each command's own --help too, as a user tries it first: the same text, exit 0, even
-  // with other words around it (a case that does not exist is not read).
+  EXPECT_NE(r.output.find("polydem run --help"), std::string::npos);
+  // Each command's own --help too, as a user tries it first: exit 0, even with other words
+  // around it (a case that does not exist is not read).
   for (const char* args : {"run --help", "run no-such.case -h", "plugins --help", "bench --help", "export --help"}) {
     r = polydem(args);
     EXPECT_EQ(r.status, 0) << args;
     EXPECT_NE(r.output.find("usage"), std::string::npos) << args;
+  }
+  // run's is its own: every option and output, not the list of commands.
+  for (const char* args : {"run --help", "run no-such.case -h"}) {
+    r = polydem(args);
+    for (const char* option : {"--threads N, -t N", "--out DIR, -o DIR", "--quiet, -q", "-v NAME VALUE",
+                               "--checkpoint-every N", "--resume", "--check", "--share-passes", "log.polydem"})
+      EXPECT_NE(r.output.find(option), std::string::npos) << args << ": " << option;
+    EXPECT_EQ(r.output.find("polydem bench"), std::string::npos) << args;
   }
   r = polydem("--version");
   EXPECT_EQ(r.status, 0);
@@ -204,7 +210,9 @@ source fill_region xlo -0.5 xhi 0.5 ylo 0.01 yhi 0.3 count 40 radii 0.01 seed 1
     EXPECT_EQ(r.status, 1) << line << "\n" << r.output;
     EXPECT_NE(r.output.find("c.case:5:1: error: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(remedy), std::string::npos) << r.output;
-    if (remedy.rfind("raise", 0) == 0) EXPECT_NE(r.output.find("GiB; this machine has"), std::string::npos) << r.output;
+    if (remedy.rfind("raise", 0) == 0) {
+      EXPECT_NE(r.output.find("GiB; this machine has"), std::string::npos) << r.output;
+    }
     EXPECT_NE(slurp(dir + "/out/summary.json").find("\"status\": \"failed\""), std::string::npos);
   }
 }
@@ -339,7 +347,10 @@ run 2
 )");
   Result r = polydem("run " + c + " --out " + dir + "/out --quiet");
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: timestep 0.001 s is above the stable estimate"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: timestep 0.001 s is above the force law's stable estimate"), std::string::npos) << r.output;
+  // The estimate says which particles it is for: an error later in a pour, with more (and lighter)
+  // particles present, gives another number, and says so the same way.
+  EXPECT_NE(r.output.find(" s for the lightest of the 3 particles present (step 0)"), std::string::npos) << r.output;
 }
 
 TEST(Cli, SigintStopsAfterAStepWithEveryOutputWritten) {

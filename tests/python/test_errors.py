@@ -39,7 +39,7 @@ def test_blow_up_raises_run_error_and_the_outputs_say_failed(tmp_path):
     text = BOX.replace("timestep 5e-5", "timestep 1e-2").replace("run 200", "run 2000")
     out = tmp_path / "o"
     sim = polydem.Simulation.from_text(text, out=str(out), threads=1)
-    with pytest.raises(polydem.RunError) as caught, pytest.warns(polydem.Warning, match="above the stable estimate"):
+    with pytest.raises(polydem.RunError) as caught, pytest.warns(polydem.Warning, match="above the force law.s stable estimate"):
         sim.run_script()
     e = caught.value
     assert e.step > 0 and e.particle >= 0
