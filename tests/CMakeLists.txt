@@ -23,6 +23,7 @@ add_executable(polydem_tests
   sim/test_settle.cpp
   sim/test_blow_up.cpp
   sim/test_resume.cpp
+  sim/test_ordered_pass.cpp
   io/test_run_report.cpp
   io/test_checkpoint_format.cpp
   io/test_csv_series.cpp
@@ -30,6 +31,7 @@ add_executable(polydem_tests
   geom/test_polygon_distance.cpp
   geom/test_crossing_overlap.cpp
   geom/test_sin_cos.cpp
+  geom/test_polygon_overlap.cpp
   app/test_cli.cpp
   app/test_resume_cli.cpp
   cases/test_heptagons_in_box.cpp
