@@ -12,6 +12,7 @@ add_library(polydem_engine SHARED
   core/posed_corners.cpp
   core/state_stream.cpp
   core/world_state.cpp
+  core/energy.cpp
   sched/thread_pool.cpp
   case/case_error.cpp
   case/case_reader.cpp

@@ -30,7 +30,7 @@ add_executable(polydem_tests
   io/test_json_text.cpp
   geom/test_polygon_distance.cpp
   geom/test_crossing_overlap.cpp
-  geom/test_sin_cos.cpp
+  core/test_sin_cos.cpp
   geom/test_polygon_overlap.cpp
   app/test_cli.cpp
   app/test_resume_cli.cpp

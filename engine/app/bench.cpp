@@ -29,7 +29,7 @@
 #include "io/atomic_file.hpp"
 #include "io/json_text.hpp"
 #include "io/run_report.hpp"
-#include "output/thermo/thermo.hpp"
+#include "core/energy.hpp"
 #include "progress.hpp"
 #include "share_passes_option.hpp"
 #include "sched/thread_pool.hpp"

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "stages.hpp"
-#include "../geom/sin_cos.hpp"
+#include "sin_cos.hpp"
 #include "world.hpp"
 #include "../sched/task_system.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sin_cos.hpp"
+#include "../core/sin_cos.hpp"
 
 namespace polydem {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sin_cos.hpp"
+#include "../core/sin_cos.hpp"
 
 namespace polydem {
 

@@ -3,19 +3,11 @@
 // thermo output: particle and contact counts and the energy budget (kinetic, rotational,
 // gravitational, stored in contact springs, and their total). The same row, in columns, goes to
 // the run's log (log.polydem) and, with `screen yes`, to the terminal, as LAMMPS prints it.
+#include "core/energy.hpp"
 #include "core/stages.hpp"
 #include "io/csv_series.hpp"
 
 namespace polydem {
-
-struct EnergyBudget {
-  double kinetic = 0, rotational = 0, gravitational = 0, contact = 0;
-  double total() const { return kinetic + rotational + gravitational + contact; }
-};
-// Gravitational energy is -m g.x, zero at the origin.
-EnergyBudget energy_budget(const World& world);
-// The bodies' part alone (contact left 0): no contact is clipped, for callers that watch motion.
-EnergyBudget body_energy(const World& world);
 
 class ThermoOutput final : public Output {
  public:

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "io/atomic_file.hpp"
-#include "output/thermo/thermo.hpp"
+#include "core/energy.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

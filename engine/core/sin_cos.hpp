@@ -1,11 +1,11 @@
 #pragma once
 // sin and cos of one angle at once, for posing every polygon's corners every step: libm's
 // sincos, a call with the general argument reduction, was a sizeable part of a heptagon step
-// (bench/HISTORY.md, "engine/geom/sin_cos.hpp: an inline sin_cos"). This one
+// (bench/HISTORY.md, "engine/geom/sin_cos.hpp: an inline sin_cos", its place then). This one
 // is inline: it reduces by pi/2 in three 33-bit parts (exact products for |k| < 2^20, the
 // remainder kept in two doubles), evaluates the classical minimax polynomials of fdlibm's
 // kernels on [-pi/4, pi/4] and picks the quadrant by selects. Within one unit in the last place
-// of libm (tests/geom/test_sin_cos.cpp); angles beyond 1e5 rad, which no grain turns through,
+// of libm (tests/core/test_sin_cos.cpp); angles beyond 1e5 rad, which no grain turns through,
 // go to libm.
 #include <cmath>
 

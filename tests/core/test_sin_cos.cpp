@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "core/rng.hpp"
-#include "geom/sin_cos.hpp"
+#include "core/sin_cos.hpp"
 
 namespace polydem {
 namespace {
