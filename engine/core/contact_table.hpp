@@ -26,23 +26,29 @@ using PairList = std::vector<Pair>;
 // vectors (which Eigen aligns to 16).
 struct Contact {
   std::uint32_t i = 0, j = 0;
-  // Written by the narrowphase: the closest corners (the distance's warm start; a corner index
-  // fits a byte, kMaxPolygonCorners), and whether the pair touches.
+  // Who writes what, in the step's order: the narrowphase measures the pair (features, touching,
+  // normal, point, distance); then the force law may refine the geometry it acts on. overlap_area
+  // does, for every touching pair: it sets normal and point to its overlap's (the area's
+  // centroid and the crossings' normal, not the closest points'), and clears touching when the
+  // overlap has no area. hooke keeps the narrowphase's. Outputs and probes read the records after
+  // the force law, so they see the geometry the force acted on.
+  // The narrowphase's: the closest corners (the distance's warm start; a corner index fits a
+  // byte, kMaxPolygonCorners), and whether the pair touches (the force law may clear it).
   std::int8_t feature_i = -1, feature_j = -1;
   bool touching = false;
-  // Written by overlap_area for polygon pairs: where the boundaries crossed (a = body i), the
-  // warm start of the next step's overlap. Only speed depends on it, never the result.
+  // overlap_area's, for polygon pairs: where the boundaries crossed (a = body i), the warm start
+  // of the next step's overlap. Only speed depends on it, never the result.
   CrossingEdges crossing;
-  // Written by the narrowphase.
+  // The narrowphase's, then the force law's where it refines them (above).
   Vec2 normal{0, 0};    // unit, pointing from body i to body j
   Vec2 point{0, 0};     // where the contact force acts
-  // History, kept while the pair stays a candidate: the tangential spring's stretch along the
-  // tangent perp(normal) (force/common/tangential_spring.hpp).
+  // The force law's history, kept while the pair stays a candidate: the tangential spring's
+  // stretch along the tangent perp(normal) (force/common/tangential_spring.hpp).
   double tangential_spring = 0;
-  // Written by the narrowphase.
+  // The narrowphase's.
   double distance = 0;  // surface gap; negative when the bodies overlap (separated polygon
                         // pairs: closest_feature may hold a lower bound, see contact_detection.hpp)
-  // History.
+  // overlap_area's history: the last step's overlap area, for its damping's dA/dt.
   double old_area = 0;
 };
 static_assert(sizeof(Contact) == 80, "the contact record is a stream: keep it packed");

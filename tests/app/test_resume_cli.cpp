@@ -277,8 +277,9 @@ TEST(ResumeCli, SigtermWritesACheckpointAndTheCommandThatResumes) {
   EXPECT_EQ(since, steps - resumed);
   EXPECT_NEAR(number("particle_steps_per_second"), number("particles") * since / number("wall_seconds"),
               1e-6 * number("particle_steps_per_second"));
-  if (r.output.find("polydem: done: ") != std::string::npos)
+  if (r.output.find("polydem: done: ") != std::string::npos) {
     EXPECT_NE(r.output.find(" of them after resuming at step "), std::string::npos) << r.output;
+  }
 }
 
 TEST(ResumeCli, RefusesAResumeWhoseVtkFrameWasDeletedAndLeavesTheOutputs) {

@@ -4,7 +4,7 @@
 
 namespace polydem {
 
-void Drain::update(World& world) {
+void DrainBoundary::update(World& world) {
   const ParticleStore& b = world.bodies;
   doomed_.assign(b.size(), 0);
   bool any = false;

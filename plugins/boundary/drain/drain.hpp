@@ -13,9 +13,9 @@ struct DrainParameters {
   std::optional<double> left, right;
 };
 
-class Drain final : public Boundary {
+class DrainBoundary final : public Boundary {
  public:
-  explicit Drain(const DrainParameters& p) : p_(p) {}
+  explicit DrainBoundary(const DrainParameters& p) : p_(p) {}
   void create(World&) override {}
   void update(World& world) override;
   bool describe(std::vector<WallPlane>&, DomainLimits& limits) const override {

@@ -16,7 +16,7 @@ void register_drain(Registry& registry) {
     d.below = p.real("below");
     if (p.has("left")) d.left = p.real("left");
     if (p.has("right")) d.right = p.real("right");
-    return std::make_unique<Drain>(d);
+    return std::make_unique<DrainBoundary>(d);
   };
   registry.add(std::move(info));
 }

@@ -19,7 +19,7 @@ std::uint64_t key(std::int64_t cx, std::int64_t cy) {
 
 }  // namespace
 
-void CellList::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
+void CellListBroadphase::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
   const std::vector<Box>& boxes = world.corners.boxes();
   const ParticleStore& b = world.bodies;
   pairs.clear();

@@ -11,9 +11,9 @@
 
 namespace polydem {
 
-class CellList final : public Broadphase {
+class CellListBroadphase final : public Broadphase {
  public:
-  explicit CellList(std::optional<double> cell_size) : cell_size_(cell_size) {}
+  explicit CellListBroadphase(std::optional<double> cell_size) : cell_size_(cell_size) {}
   void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) override;
 
  private:

@@ -9,7 +9,8 @@ void register_cell_list(Registry& registry) {
   info.params = {{"cell_size", ParamType::Real, "", "m", "grid spacing; default twice the mean particle radius",
                   {}, 0.0, {}, true}};
   info.create = [](const ParamSet& p) {
-    return std::make_unique<CellList>(p.has("cell_size") ? std::optional<double>(p.real("cell_size")) : std::nullopt);
+    return std::make_unique<CellListBroadphase>(p.has("cell_size") ? std::optional<double>(p.real("cell_size"))
+                                                                   : std::nullopt);
   };
   registry.add(std::move(info));
 }

@@ -11,7 +11,7 @@ void register_sweep_and_prune(Registry& registry) {
                   "margin around every box: the sort (and the contact table's update) is skipped while no body "
                   "has left its grown box; forces are the same for any skin",
                   {}, 0.0, {}}};
-  info.create = [](const ParamSet& p) { return std::make_unique<SweepAndPrune>(p.real("skin")); };
+  info.create = [](const ParamSet& p) { return std::make_unique<SweepAndPruneBroadphase>(p.real("skin")); };
   registry.add(std::move(info));
 }
 

@@ -45,7 +45,7 @@ void sort_pairs(PairList& pairs, std::size_t bodies, std::vector<std::uint32_t>&
 
 }  // namespace
 
-void SweepAndPrune::rebuild(const World& world) {
+void SweepAndPruneBroadphase::rebuild(const World& world) {
   const ParticleStore& b = world.bodies;
   bodies_ = b.size();
   candidates_.clear();
@@ -75,7 +75,7 @@ void SweepAndPrune::rebuild(const World& world) {
   sort_pairs(candidates_, bodies_, pair_ends_, merged_);
 }
 
-void SweepAndPrune::rename(const std::vector<std::uint32_t>& old_to_new) {
+void SweepAndPruneBroadphase::rename(const std::vector<std::uint32_t>& old_to_new) {
   constexpr std::uint32_t kGone = ParticleStore::kRemoved;
   std::size_t survivors = 0;
   for (std::uint32_t to : old_to_new) survivors += to != kGone;
@@ -101,7 +101,7 @@ void SweepAndPrune::rename(const std::vector<std::uint32_t>& old_to_new) {
   sort_pairs(candidates_, bodies_, pair_ends_, merged_);
 }
 
-void SweepAndPrune::append_new_bodies(const World& world) {
+void SweepAndPruneBroadphase::append_new_bodies(const World& world) {
   // New bodies join at the right end of each axis; the next sort moves them into place, and
   // every pair whose order changes on the way is touched and checked.
   for (std::uint32_t i = static_cast<std::uint32_t>(bodies_); i < world.bodies.size(); ++i)
@@ -112,7 +112,7 @@ void SweepAndPrune::append_new_bodies(const World& world) {
   bodies_ = world.bodies.size();
 }
 
-void SweepAndPrune::sort_axis(int axis, const World& world, PairList& touched) {
+void SweepAndPruneBroadphase::sort_axis(int axis, const World& world, PairList& touched) {
   touched.clear();
   std::vector<Bound>& v = bounds_[axis];
   for (Bound& bound : v) bound.value = bound_value(boxes_[bound.body], axis, bound.upper);
@@ -133,14 +133,14 @@ void SweepAndPrune::sort_axis(int axis, const World& world, PairList& touched) {
   }
 }
 
-void SweepAndPrune::grow_boxes(const World& world) {
+void SweepAndPruneBroadphase::grow_boxes(const World& world) {
   const std::vector<Box>& tight = world.corners.boxes();
   boxes_.resize(tight.size());
   const Vec2 grow(skin_, skin_);
   for (std::size_t i = 0; i < tight.size(); ++i) boxes_[i] = {tight[i].lo - grow, tight[i].hi + grow};
 }
 
-bool SweepAndPrune::boxes_inside(const World& world, std::size_t begin, std::size_t end) const {
+bool SweepAndPruneBroadphase::boxes_inside(const World& world, std::size_t begin, std::size_t end) const {
   const std::vector<Box>& tight = world.corners.boxes();
   for (std::size_t i = begin; i < std::min(end, bodies_); ++i) {
     const Box& t = tight[i];
@@ -150,16 +150,16 @@ bool SweepAndPrune::boxes_inside(const World& world, std::size_t begin, std::siz
   return true;
 }
 
-void SweepAndPrune::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
+void SweepAndPruneBroadphase::find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) {
   pairs = *current_pairs(world, tasks, pairs).pairs;
 }
 
-void SweepAndPrune::boxes_posed(const World& world, std::size_t begin, std::size_t end) {
+void SweepAndPruneBroadphase::boxes_posed(const World& world, std::size_t begin, std::size_t end) {
   if (!boxes_inside(world, begin, end)) box_left_.store(true, std::memory_order_relaxed);
   checked_.fetch_add(end - begin, std::memory_order_relaxed);
 }
 
-Broadphase::Found SweepAndPrune::current_pairs(const World& world, TaskSystem& tasks, PairList&) {
+Broadphase::Found SweepAndPruneBroadphase::current_pairs(const World& world, TaskSystem& tasks, PairList&) {
   // Whether boxes_posed saw every body since the last call (the engine's step), and what it saw.
   bool all_checked = checked_.exchange(0, std::memory_order_relaxed) == world.bodies.size();
   const bool box_left = box_left_.exchange(false, std::memory_order_relaxed);

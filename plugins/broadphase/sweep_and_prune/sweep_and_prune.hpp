@@ -31,9 +31,9 @@
 
 namespace polydem {
 
-class SweepAndPrune final : public Broadphase {
+class SweepAndPruneBroadphase final : public Broadphase {
  public:
-  explicit SweepAndPrune(double skin = 0) : skin_(skin) {}
+  explicit SweepAndPruneBroadphase(double skin = 0) : skin_(skin) {}
   void find_pairs(const World& world, TaskSystem& tasks, PairList& pairs) override;
   Found current_pairs(const World& world, TaskSystem& tasks, PairList& scratch) override;
   // Checks the posed boxes against the grown ones in the posing pass, so that current_pairs

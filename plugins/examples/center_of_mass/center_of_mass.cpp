@@ -17,9 +17,9 @@ namespace {
 
 using namespace polydem;
 
-class CenterOfMass final : public Output {
+class CenterOfMassOutput final : public Output {
  public:
-  explicit CenterOfMass(long long every) : every_(every), csv_("center_of_mass.csv", "step,time,mass,x,y") {}
+  explicit CenterOfMassOutput(long long every) : every_(every), csv_("center_of_mass.csv", "step,time,mass,x,y") {}
   bool observes_at(long long step) const override { return step % every_ == 0; }
   void observe(const World& w) override {
     if (!observes_at(w.step)) return;
@@ -50,7 +50,7 @@ void register_plugins(Registry& registry) {
   PluginInfo info{StageKind::Output, "center_of_mass",
                   "example external plugin: the particles' centre of mass every N steps", {}, nullptr};
   info.params = {{"every", ParamType::Integer, "100", "steps", "write every this many steps", {}, 1.0, {}}};
-  info.create = [](const ParamSet& p) { return std::make_unique<CenterOfMass>(p.integer("every")); };
+  info.create = [](const ParamSet& p) { return std::make_unique<CenterOfMassOutput>(p.integer("every")); };
   registry.add(std::move(info));
 }
 

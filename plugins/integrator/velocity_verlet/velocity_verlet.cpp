@@ -13,7 +13,7 @@ void kick(ParticleStore& b, std::size_t i, double half_dt) {
 
 }  // namespace
 
-void VelocityVerlet::predict_range(World& world, std::size_t begin, std::size_t end) {
+void VelocityVerletIntegrator::predict_range(World& world, std::size_t begin, std::size_t end) {
   ParticleStore& b = world.bodies;
   const double dt = world.dt;
   for (std::size_t i = begin; i < end; ++i) {
@@ -23,7 +23,7 @@ void VelocityVerlet::predict_range(World& world, std::size_t begin, std::size_t 
   }
 }
 
-void VelocityVerlet::correct_range(World& world, std::size_t begin, std::size_t end) {
+void VelocityVerletIntegrator::correct_range(World& world, std::size_t begin, std::size_t end) {
   ParticleStore& b = world.bodies;
   for (std::size_t i = begin; i < end; ++i) kick(b, i, 0.5 * world.dt);
 }

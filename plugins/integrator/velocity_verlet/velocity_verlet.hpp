@@ -7,7 +7,7 @@
 
 namespace polydem {
 
-class VelocityVerlet final : public Integrator {
+class VelocityVerletIntegrator final : public Integrator {
  public:
   void predict_range(World& world, std::size_t begin, std::size_t end) override;
   void correct_range(World& world, std::size_t begin, std::size_t end) override;

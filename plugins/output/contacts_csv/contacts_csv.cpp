@@ -6,7 +6,7 @@
 
 namespace polydem {
 
-void ContactsCsv::finish(const World& w) {
+void ContactsCsvOutput::finish(const World& w) {
   const std::vector<ContactRow> rows = touching_contacts_by_id(w);
   write_file_atomically(w.output_dir + "/" + file_, [&](std::ostream& out) {
     out << "i,j,x,y,nx,ny,fn,ft,fx,fy\n";

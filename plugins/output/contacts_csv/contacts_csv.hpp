@@ -9,9 +9,9 @@
 
 namespace polydem {
 
-class ContactsCsv final : public Output {
+class ContactsCsvOutput final : public Output {
  public:
-  explicit ContactsCsv(std::string file) : file_(std::move(file)) {}
+  explicit ContactsCsvOutput(std::string file) : file_(std::move(file)) {}
   void observe(const World&) override {}
   bool observes_at(long long) const override { return false; }  // writes at the end only
   void finish(const World& world) override;

@@ -8,7 +8,7 @@ void register_contacts_csv(Registry& registry) {
                   "the force network at the end: every contact's point, normal, normal and tangential force",
                   {}, nullptr};
   info.params = {{"file", ParamType::Text, "contacts.csv", "", "file name in the output directory", {}, {}, {}}};
-  info.create = [](const ParamSet& p) { return std::make_unique<ContactsCsv>(p.text("file")); };
+  info.create = [](const ParamSet& p) { return std::make_unique<ContactsCsvOutput>(p.text("file")); };
   registry.add(std::move(info));
 }
 

@@ -9,7 +9,7 @@
 
 namespace polydem {
 
-void ParticlesCsv::observe(const World& w) {
+void ParticlesCsvOutput::observe(const World& w) {
   if (observes_at(w.step)) {
     char suffix[32];
     std::snprintf(suffix, sizeof suffix, "_%09lld", static_cast<long long>(w.step));
@@ -17,9 +17,9 @@ void ParticlesCsv::observe(const World& w) {
   }
 }
 
-void ParticlesCsv::finish(const World& w) { write(w, ""); }
+void ParticlesCsvOutput::finish(const World& w) { write(w, ""); }
 
-void ParticlesCsv::write(const World& w, const std::string& suffix) const {
+void ParticlesCsvOutput::write(const World& w, const std::string& suffix) const {
   const ParticleStore& b = w.bodies;
   const std::vector<std::size_t> order = mobile_in_id_order(b);
   write_file_atomically(w.output_dir + "/" + prefix_ + suffix + ".csv", [&](std::ostream& out) {

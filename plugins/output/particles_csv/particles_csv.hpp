@@ -9,9 +9,9 @@
 
 namespace polydem {
 
-class ParticlesCsv final : public Output {
+class ParticlesCsvOutput final : public Output {
  public:
-  ParticlesCsv(long long every, std::string prefix) : every_(every), prefix_(std::move(prefix)) {}
+  ParticlesCsvOutput(long long every, std::string prefix) : every_(every), prefix_(std::move(prefix)) {}
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return every_ > 0 && step % every_ == 0; }
   void finish(const World& world) override;

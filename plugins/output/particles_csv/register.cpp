@@ -10,7 +10,9 @@ void register_particles_csv(Registry& registry) {
       {"every", ParamType::Integer, "0", "steps", "also every this many steps, numbered (0: only at the end)", {}, 0.0, {}},
       {"file", ParamType::Text, "particles", "", "file name (without .csv)", {}, {}, {}},
   };
-  info.create = [](const ParamSet& p) { return std::make_unique<ParticlesCsv>(p.integer("every"), p.text("file")); };
+  info.create = [](const ParamSet& p) {
+    return std::make_unique<ParticlesCsvOutput>(p.integer("every"), p.text("file"));
+  };
   registry.add(std::move(info));
 }
 

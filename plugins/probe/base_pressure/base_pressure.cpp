@@ -11,7 +11,7 @@
 
 namespace polydem {
 
-void BasePressure::lay_out_bins(const World& w, std::size_t floor) {
+void BasePressureProbe::lay_out_bins(const World& w, std::size_t floor) {
   double lo = p_.xlo.value_or(0), hi = p_.xhi.value_or(0);
   if (!p_.xlo || !p_.xhi) {
     // The floor's extent, from its corners.
@@ -48,7 +48,7 @@ void BasePressure::lay_out_bins(const World& w, std::size_t floor) {
   bin_ = bin;
 }
 
-void BasePressure::observe(const World& w) {
+void BasePressureProbe::observe(const World& w) {
   if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
   std::size_t floor = b.size();
@@ -75,7 +75,7 @@ void BasePressure::observe(const World& w) {
   while (samples_.size() > p_.window) samples_.pop_front();
 }
 
-void BasePressure::save_state(StateWriter& out) const {
+void BasePressureProbe::save_state(StateWriter& out) const {
   out.put(lo_);
   out.put(bin_);
   out.put<std::uint64_t>(bins_);
@@ -86,7 +86,7 @@ void BasePressure::save_state(StateWriter& out) const {
   }
 }
 
-void BasePressure::load_state(StateReader& in, const World&) {
+void BasePressureProbe::load_state(StateReader& in, const World&) {
   in.get(lo_);
   in.get(bin_);
   bins_ = in.get<std::uint64_t>();
@@ -97,13 +97,13 @@ void BasePressure::load_state(StateReader& in, const World&) {
   }
 }
 
-std::vector<double> BasePressure::centres() const {
+std::vector<double> BasePressureProbe::centres() const {
   std::vector<double> x;
   for (std::size_t k = 0; k < bins_; ++k) x.push_back(lo_ + (static_cast<double>(k) + 0.5) * bin_);
   return x;
 }
 
-std::vector<double> BasePressure::pressure() const {
+std::vector<double> BasePressureProbe::pressure() const {
   std::vector<double> p(bins_, 0.0);
   for (const Sample& s : samples_)
     for (std::size_t k = 0; k < bins_; ++k) p[k] += s.force[k];
@@ -111,7 +111,7 @@ std::vector<double> BasePressure::pressure() const {
   return p;
 }
 
-std::vector<double> BasePressure::contact_counts() const {
+std::vector<double> BasePressureProbe::contact_counts() const {
   std::vector<double> n(bins_, 0.0);
   for (const Sample& s : samples_)
     for (std::size_t k = 0; k < bins_; ++k) n[k] += s.contacts[k];
@@ -119,8 +119,10 @@ std::vector<double> BasePressure::contact_counts() const {
   return n;
 }
 
-ResultTable BasePressure::results() const { return {{"x", "p", "contacts"}, {centres(), pressure(), contact_counts()}}; }
+ResultTable BasePressureProbe::results() const {
+  return {{"x", "p", "contacts"}, {centres(), pressure(), contact_counts()}};
+}
 
-void BasePressure::finish(const World& w) { write_table_csv(w.output_dir + "/" + p_.file, results()); }
+void BasePressureProbe::finish(const World& w) { write_table_csv(w.output_dir + "/" + p_.file, results()); }
 
 }  // namespace polydem

@@ -22,9 +22,9 @@ struct BasePressureParameters {
   std::string file = "base_pressure.csv";
 };
 
-class BasePressure final : public Probe {
+class BasePressureProbe final : public Probe {
  public:
-  explicit BasePressure(const BasePressureParameters& p) : p_(p) {}
+  explicit BasePressureProbe(const BasePressureParameters& p) : p_(p) {}
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;

@@ -25,7 +25,7 @@ void register_base_pressure(Registry& registry) {
     b.every = p.integer("every");
     b.window = static_cast<std::size_t>(p.integer("window"));
     b.file = p.text("file");
-    return std::make_unique<BasePressure>(b);
+    return std::make_unique<BasePressureProbe>(b);
   };
   registry.add(std::move(info));
 }

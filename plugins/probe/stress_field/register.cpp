@@ -19,7 +19,7 @@ void register_stress_field(Registry& registry) {
     s.every = p.integer("every");
     s.window = static_cast<std::size_t>(p.integer("window"));
     s.file = p.text("file");
-    return std::make_unique<StressField>(s);
+    return std::make_unique<StressFieldProbe>(s);
   };
   registry.add(std::move(info));
 }

@@ -10,7 +10,7 @@
 
 namespace polydem {
 
-void StressField::observe(const World& w) {
+void StressFieldProbe::observe(const World& w) {
   if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
   std::vector<Eigen::Matrix2d> moment(b.size(), Eigen::Matrix2d::Zero());
@@ -36,7 +36,7 @@ void StressField::observe(const World& w) {
   if (!samples_.back().positions.empty()) grid();  // refuses at the first sample a grid that cannot fit
 }
 
-void StressField::save_state(StateWriter& out) const {
+void StressFieldProbe::save_state(StateWriter& out) const {
   out.put<std::uint64_t>(samples_.size());
   for (const Sample& s : samples_) {
     out.put(s.positions);
@@ -47,7 +47,7 @@ void StressField::save_state(StateWriter& out) const {
   }
 }
 
-void StressField::load_state(StateReader& in, const World&) {
+void StressFieldProbe::load_state(StateReader& in, const World&) {
   samples_.resize(in.get<std::uint64_t>());
   for (Sample& s : samples_) {
     in.get(s.positions);
@@ -58,7 +58,7 @@ void StressField::load_state(StateReader& in, const World&) {
   }
 }
 
-StressField::Grid StressField::grid() const {
+StressFieldProbe::Grid StressFieldProbe::grid() const {
   const Sample& last = samples_.back();
   Grid g;
   g.size = p_.cell.value_or(4 * last.mean_diameter);
@@ -81,7 +81,7 @@ StressField::Grid StressField::grid() const {
   return g;
 }
 
-std::vector<StressCell> StressField::cells(std::size_t& columns) const {
+std::vector<StressCell> StressFieldProbe::cells(std::size_t& columns) const {
   columns = 0;
   if (samples_.empty() || samples_.back().positions.empty()) return {};
   const Grid g = grid();
@@ -120,7 +120,7 @@ std::vector<StressCell> StressField::cells(std::size_t& columns) const {
   return out;
 }
 
-ResultTable StressField::results() const {
+ResultTable StressFieldProbe::results() const {
   std::size_t columns = 0;
   const std::vector<StressCell> grid = cells(columns);
   ResultTable t{{"x", "y", "sxx", "sxy", "syy", "s1", "s2", "angle", "particles"}, std::vector<std::vector<double>>(9)};
@@ -132,6 +132,6 @@ ResultTable StressField::results() const {
   return t;
 }
 
-void StressField::finish(const World& w) { write_table_csv(w.output_dir + "/" + p_.file, results()); }
+void StressFieldProbe::finish(const World& w) { write_table_csv(w.output_dir + "/" + p_.file, results()); }
 
 }  // namespace polydem

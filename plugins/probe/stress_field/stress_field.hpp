@@ -30,9 +30,9 @@ struct StressCell {
   double particles;        // mean count in the cell
 };
 
-class StressField final : public Probe {
+class StressFieldProbe final : public Probe {
  public:
-  explicit StressField(const StressFieldParameters& p) : p_(p) {}
+  explicit StressFieldProbe(const StressFieldParameters& p) : p_(p) {}
   void observe(const World& world) override;
   bool observes_at(long long step) const override { return step % p_.every == 0; }
   void finish(const World& world) override;

@@ -9,11 +9,11 @@
 
 namespace polydem {
 
-void FillRegion::save_state(StateWriter& out) const { out.put(done_); }
+void FillRegionSource::save_state(StateWriter& out) const { out.put(done_); }
 
-void FillRegion::load_state(StateReader& in, const World&) { in.get(done_); }
+void FillRegionSource::load_state(StateReader& in, const World&) { in.get(done_); }
 
-void FillRegion::insert(World& world) {
+void FillRegionSource::insert(World& world) {
   if (done_) return;
   done_ = true;
   Rng rng(p_.mix.seed);

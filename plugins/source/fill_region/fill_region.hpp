@@ -20,9 +20,9 @@ struct FillRegionParameters {
   Vec2 velocity{0, 0};
 };
 
-class FillRegion final : public Source {
+class FillRegionSource final : public Source {
  public:
-  explicit FillRegion(const FillRegionParameters& p) : p_(p) {}
+  explicit FillRegionSource(const FillRegionParameters& p) : p_(p) {}
   void insert(World& world) override;
   long long expected_particles() const override { return p_.count; }
   bool makes_polygons() const override { return p_.mix.shape.kind != ShapeRecipe::Disc; }

@@ -76,7 +76,7 @@ void register_fill_region(Registry& registry) {
                                          : FillRegionParameters::Pattern::Random;
     refuse_a_region_too_full(f);
     f.velocity = Vec2(p.real("vx"), p.real("vy"));
-    return std::make_unique<FillRegion>(f);
+    return std::make_unique<FillRegionSource>(f);
   };
   registry.add(std::move(info));
 }

@@ -8,11 +8,11 @@
 
 namespace polydem {
 
-void SingleParticle::save_state(StateWriter& out) const { out.put(done_); }
+void ParticleSource::save_state(StateWriter& out) const { out.put(done_); }
 
-void SingleParticle::load_state(StateReader& in, const World&) { in.get(done_); }
+void ParticleSource::load_state(StateReader& in, const World&) { in.get(done_); }
 
-void SingleParticle::insert(World& world) {
+void ParticleSource::insert(World& world) {
   if (done_) return;
   done_ = true;
   const double r = p_.radius;

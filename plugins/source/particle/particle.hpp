@@ -19,9 +19,9 @@ struct ParticleParameters {
   std::uint64_t seed = 1;  // draws a roundish polygon's corners
 };
 
-class SingleParticle final : public Source {
+class ParticleSource final : public Source {
  public:
-  explicit SingleParticle(const ParticleParameters& p) : p_(p) {}
+  explicit ParticleSource(const ParticleParameters& p) : p_(p) {}
   void insert(World& world) override;
   long long expected_particles() const override { return 1; }
   bool makes_polygons() const override { return p_.shape.kind != ShapeRecipe::Disc; }

@@ -29,7 +29,7 @@ void register_particle(Registry& registry) {
     s.shape = shape_recipe_from(p);
     s.density = p.real("density");
     s.seed = static_cast<std::uint64_t>(p.integer("seed"));
-    return std::make_unique<SingleParticle>(s);
+    return std::make_unique<ParticleSource>(s);
   };
   registry.add(std::move(info));
 }

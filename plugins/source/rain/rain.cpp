@@ -9,17 +9,17 @@
 
 namespace polydem {
 
-void Rain::save_state(StateWriter& out) const {
+void RainSource::save_state(StateWriter& out) const {
   out.put(rng_.state());
   out.put(inserted_);
 }
 
-void Rain::load_state(StateReader& in, const World&) {
+void RainSource::load_state(StateReader& in, const World&) {
   rng_.set_state(in.get_string());
   in.get(inserted_);
 }
 
-void Rain::insert(World& world) {
+void RainSource::insert(World& world) {
   constexpr int kTries = 20;
   const double r_max = p_.mix.largest_radius();
   while (inserted_ < p_.count) {

@@ -24,9 +24,9 @@ struct RainParameters {
   bool triangle = false;  // taper triangle: the band narrows as sqrt(1 - layer / layers)
 };
 
-class Rain final : public Source {
+class RainSource final : public Source {
  public:
-  explicit Rain(const RainParameters& p) : p_(p), rng_(p.mix.seed) {}
+  explicit RainSource(const RainParameters& p) : p_(p), rng_(p.mix.seed) {}
   void insert(World& world) override;
   bool done() const override { return inserted_ >= p_.count; }
   long long expected_particles() const override { return p_.count; }

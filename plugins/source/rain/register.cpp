@@ -42,7 +42,7 @@ void register_rain(Registry& registry) {
     r.start = p.real("start");
     r.vy = p.real("vy");
     r.triangle = p.text("taper") == "triangle";
-    return std::make_unique<Rain>(r);
+    return std::make_unique<RainSource>(r);
   };
   registry.add(std::move(info));
 }

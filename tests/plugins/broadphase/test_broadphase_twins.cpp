@@ -98,7 +98,7 @@ void check_against_brute_force(Broadphase& fast, unsigned threads, int steps, do
 
 TEST(SweepAndPrune, SamePairsAsBruteForceEveryStep) {
   for (unsigned threads : {1u, 2u}) {
-    SweepAndPrune sap;
+    SweepAndPruneBroadphase sap;
     check_against_brute_force(sap, threads, 3000);
   }
 }
@@ -106,7 +106,7 @@ TEST(SweepAndPrune, SamePairsAsBruteForceEveryStep) {
 // With a skin the sort is skipped while no box leaves its margin, also across renumberings,
 // which the sweep follows by renaming what it holds: the set must stay complete.
 TEST(SweepAndPrune, WithASkinFollowsRenumberings) {
-  SweepAndPrune sap(0.004);
+  SweepAndPruneBroadphase sap(0.004);
   check_against_brute_force(sap, 2, 3000, 0.004);
 }
 
@@ -118,7 +118,7 @@ TEST(SweepAndPrune, RenamesItsPairsAcrossARenumbering) {
   Rng rng(33);
   fill_world(w, rng);
   ThreadPoolTaskSystem tasks(1);
-  SweepAndPrune sap(0.004);
+  SweepAndPruneBroadphase sap(0.004);
   PairList scratch;
   w.corners.update(w, tasks);
   const PairList grown = *sap.current_pairs(w, tasks, scratch).pairs;
@@ -137,7 +137,7 @@ TEST(SweepAndPrune, RenamesItsPairsAcrossARenumbering) {
   for (const Pair& p : grown) expected.push_back({std::min(map[p.i], map[p.j]), std::max(map[p.i], map[p.j])});
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(*renamed.pairs, expected);
-  SweepAndPrune fresh(0.004);
+  SweepAndPruneBroadphase fresh(0.004);
   EXPECT_NE(*fresh.current_pairs(w, tasks, scratch).pairs, expected) << "a rebuild would give the same: no test";
 }
 
@@ -150,7 +150,7 @@ TEST(SweepAndPrune, BoxesCheckedWhilePosedGiveTheSamePairs) {
   Rng rng(32);
   fill_world(w, rng);
   ThreadPoolTaskSystem tasks(1);
-  SweepAndPrune told(0.004), untold(0.004);
+  SweepAndPruneBroadphase told(0.004), untold(0.004);
   PairList scratch, last;
   int skipped = 0, sorted = 0;
   for (int step = 0; step < 600; ++step) {
@@ -178,9 +178,9 @@ TEST(SweepAndPrune, BoxesCheckedWhilePosedGiveTheSamePairs) {
 }
 
 TEST(CellList, SamePairsAsBruteForceEveryStep) {
-  CellList automatic{std::nullopt};
+  CellListBroadphase automatic{std::nullopt};
   check_against_brute_force(automatic, 2, 1000);
-  CellList tiny{0.003};  // smaller than every body: each spans many cells
+  CellListBroadphase tiny{0.003};  // smaller than every body: each spans many cells
   check_against_brute_force(tiny, 1, 200);
 }
 

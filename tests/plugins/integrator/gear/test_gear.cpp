@@ -64,7 +64,7 @@ TEST(Gear, ConvergenceOrderOnTheHarmonicOscillator) {
     GearIntegrator gear(order);
     EXPECT_NEAR(measured_order(gear, order >= 4 ? 100 : 400), expected[order - 2], 0.3) << "order " << order;
   }
-  VelocityVerlet verlet;
+  VelocityVerletIntegrator verlet;
   EXPECT_NEAR(measured_order(verlet, 400), 2.0, 0.1);
 }
 
