@@ -91,14 +91,20 @@ class ParticleStore {
   std::vector<double> pour_time;
   std::vector<std::uint8_t> size_class;
 
- private:
-  // Applies f to every per-body array, so that removing and reordering cannot miss one.
+  // Applies f to every per-body array, in this fixed order, so that removing, reordering,
+  // saving and loading cannot miss one (the checkpoint's body block is written in this order).
   template <class F>
   void for_each_array(F&& f) {
     f(position), f(velocity), f(force), f(angle), f(omega), f(torque), f(inv_mass), f(inv_inertia), f(mass),
         f(inertia), f(radius), f(shape), f(flags), f(position_derivatives), f(angle_derivatives), f(id),
         f(pour_time), f(size_class);
   }
+  template <class F>
+  void for_each_array(F&& f) const {
+    const_cast<ParticleStore*>(this)->for_each_array([&](const auto& v) { f(v); });
+  }
+
+ private:
 
   std::size_t mobile_count_ = 0;
   std::int64_t next_mobile_id_ = 0;  // never reused, also after removals

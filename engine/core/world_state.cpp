@@ -46,55 +46,19 @@ void load_shapes(StateReader& outer, ShapeLibrary& shapes) {
 void save_bodies(const ParticleStore& b, StateWriter& out) {
   const std::size_t h = out.begin_block("bodies");
   out.put(b.counters());
-  out.put(b.position);
-  out.put(b.velocity);
-  out.put(b.force);
-  out.put(b.angle);
-  out.put(b.omega);
-  out.put(b.torque);
-  out.put(b.inv_mass);
-  out.put(b.inv_inertia);
-  out.put(b.mass);
-  out.put(b.inertia);
-  out.put(b.radius);
-  out.put(b.shape);
-  out.put(b.flags);
-  out.put(b.position_derivatives);
-  out.put(b.angle_derivatives);
-  out.put(b.id);
-  out.put(b.pour_time);
-  out.put(b.size_class);
+  b.for_each_array([&](const auto& v) { out.put(v); });
   out.end_block(h);
 }
 
 void load_bodies(StateReader& outer, ParticleStore& b) {
   StateReader in = outer.block("bodies");
   b.restore_counters(in.get<ParticleStore::Counters>());
-  in.get(b.position);
-  in.get(b.velocity);
-  in.get(b.force);
-  in.get(b.angle);
-  in.get(b.omega);
-  in.get(b.torque);
-  in.get(b.inv_mass);
-  in.get(b.inv_inertia);
-  in.get(b.mass);
-  in.get(b.inertia);
-  in.get(b.radius);
-  in.get(b.shape);
-  in.get(b.flags);
-  in.get(b.position_derivatives);
-  in.get(b.angle_derivatives);
-  in.get(b.id);
-  in.get(b.pour_time);
-  in.get(b.size_class);
+  b.for_each_array([&](auto& v) { in.get(v); });
   in.expect_end();
   const std::size_t n = b.position.size();
-  for (std::size_t size : {b.velocity.size(), b.force.size(), b.angle.size(), b.omega.size(), b.torque.size(),
-                           b.inv_mass.size(), b.inv_inertia.size(), b.mass.size(), b.inertia.size(), b.radius.size(),
-                           b.shape.size(), b.flags.size(), b.position_derivatives.size(),
-                           b.angle_derivatives.size(), b.id.size(), b.pour_time.size(), b.size_class.size()})
-    if (size != n) throw StateError(in.what() + ": the body arrays differ in length");
+  bool same_length = true;
+  b.for_each_array([&](const auto& v) { same_length = same_length && v.size() == n; });
+  if (!same_length) throw StateError(in.what() + ": the body arrays differ in length");
 }
 
 void save_contacts(const ContactTable& contacts, StateWriter& out) {
