@@ -29,12 +29,13 @@ add_library(polydem_engine SHARED
   sim/stage_table.cpp
   sim/simulation_state.cpp
   sim/case_run.cpp
+  sim/run_report.cpp
+  sim/checkpoint_directory.cpp
   io/atomic_file.cpp
-  io/run_report.cpp
+  io/particle_tables.cpp
   io/csv_series.cpp
   io/json_text.cpp
   io/checkpoint_format.cpp
-  io/checkpoint_directory.cpp
   io/output_lock.cpp
   io/result_table_csv.cpp
   io/run_log.cpp

@@ -28,7 +28,7 @@
 #include "case/case_reader.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_text.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "core/energy.hpp"
 #include "progress.hpp"
 #include "share_passes_option.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The binary stream checkpoints are made of (engine/io/checkpoint_directory.hpp has the files).
+// The binary stream checkpoints are made of (engine/sim/checkpoint_directory.hpp has the files).
 // Values are stored as their exact bytes (a double comes back bit for bit), in this machine's
 // byte order (the file header records it). Each stage writes its own state into a block of its
 // own, so a stage that reads back less or more than it wrote is caught at once, by name.

@@ -5,7 +5,7 @@
 
 #include "../core/state_stream.hpp"
 #include "../io/atomic_file.hpp"
-#include "../io/run_report.hpp"
+#include "run_report.hpp"
 #include "../sched/thread_pool.hpp"
 
 namespace polydem {

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "../case/case_script.hpp"
-#include "../io/checkpoint_directory.hpp"
+#include "checkpoint_directory.hpp"
 #include "../io/output_lock.hpp"
 #include "../sched/task_system.hpp"
 #include "simulation.hpp"

@@ -90,7 +90,7 @@ class Simulation {
   // Names of the plugins in use, by kind, for the summary.
   std::vector<std::pair<std::string, std::string>> pipeline() const;
 
-  // Checkpoints (engine/io/checkpoint_directory.hpp writes the files). `checkpoint` is called
+  // Checkpoints (engine/sim/checkpoint_directory.hpp writes the files). `checkpoint` is called
   // after every finished step whose number is a multiple of `checkpoint_every` (0: never), and
   // after the step a stop request ended the run on.
   std::function<void(const Simulation&)> checkpoint;

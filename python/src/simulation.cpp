@@ -19,7 +19,7 @@
 #include "case/case_reader.hpp"
 #include "core/state_stream.hpp"
 #include "errors.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "sim/case_run.hpp"
 #include "state_arrays.hpp"
 

@@ -3,7 +3,7 @@
 #include <pybind11/numpy.h>
 
 #include "core/contact_rows.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 
 namespace py = pybind11;
 

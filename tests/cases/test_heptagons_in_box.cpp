@@ -9,7 +9,7 @@
 
 #include "geom/polygon_distance.hpp"
 #include "geom/polygon_overlap.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

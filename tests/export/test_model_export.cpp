@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "export/model_export.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

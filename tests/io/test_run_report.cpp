@@ -1,6 +1,6 @@
 // The run's files: final.csv must read back to the exact doubles, the state hash must see every
 // bit and be independent of storage order, summary.json must hold the promised keys.
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <thread>
 
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 #include "support/sample_cases.hpp"
 #include "support/shell.hpp"

@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "core/state_stream.hpp"
-#include "io/checkpoint_directory.hpp"
-#include "io/run_report.hpp"
+#include "sim/checkpoint_directory.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 #include "support/sample_cases.hpp"
 #include "support/shell.hpp"

@@ -5,7 +5,7 @@
 
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
-#include "io/run_report.hpp"
+#include "io/particle_tables.hpp"
 
 namespace polydem {
 

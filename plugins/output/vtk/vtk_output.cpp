@@ -20,7 +20,7 @@
 #include "core/state_stream.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
-#include "io/run_report.hpp"
+#include "io/particle_tables.hpp"
 
 namespace polydem {
 namespace {

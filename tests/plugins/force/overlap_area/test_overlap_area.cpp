@@ -9,7 +9,7 @@
 #include "geom/shape_generator.hpp"
 #include "support/posed_polygon.hpp"
 #include "support/sanitizer_scale.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

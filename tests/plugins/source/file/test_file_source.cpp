@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

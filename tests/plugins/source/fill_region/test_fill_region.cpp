@@ -7,7 +7,7 @@
 #include "builtin_plugins.hpp"
 #include "case/case_reader.hpp"
 #include "geom/disc_contacts.hpp"
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

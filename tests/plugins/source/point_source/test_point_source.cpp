@@ -4,7 +4,7 @@
 
 #include "case/case_error.hpp"
 
-#include "io/run_report.hpp"
+#include "sim/run_report.hpp"
 #include "support/case_run.hpp"
 
 namespace polydem {

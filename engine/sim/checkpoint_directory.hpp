@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "case/case_script.hpp"
-#include "sim/simulation.hpp"
+#include "simulation.hpp"
 
 namespace polydem {
 

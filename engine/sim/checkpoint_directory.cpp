@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "case/case_fingerprint.hpp"
-#include "checkpoint_format.hpp"
+#include "io/checkpoint_format.hpp"
 #include "core/state_stream.hpp"
 
 namespace polydem {
