@@ -7,7 +7,7 @@
 #include "core/plugin_api.hpp"
 #include "core/world.hpp"
 #include "io/atomic_file.hpp"
-#include "io/csv_series.hpp"
+#include "io/csv_series_observer.hpp"
 
 #ifndef POLYDEM_EXAMPLE_ABI
 #define POLYDEM_EXAMPLE_ABI polydem::kPluginAbiVersion
@@ -17,10 +17,11 @@ namespace {
 
 using namespace polydem;
 
-class CenterOfMassOutput final : public Output {
+// CsvSeriesObserver writes the series and checkpoints how far its file got (for resumed runs):
+// the plugin writes only its rows.
+class CenterOfMassOutput final : public CsvSeriesObserver<Output> {
  public:
-  explicit CenterOfMassOutput(long long every) : every_(every), csv_("center_of_mass.csv", "step,time,mass,x,y") {}
-  bool observes_at(long long step) const override { return step % every_ == 0; }
+  explicit CenterOfMassOutput(long long every) : CsvSeriesObserver(every, "center_of_mass.csv", "step,time,mass,x,y") {}
   void observe(const World& w) override {
     if (!observes_at(w.step)) return;
     double mass = 0;
@@ -33,17 +34,8 @@ class CenterOfMassOutput final : public Output {
     const Vec2 c = mass > 0 ? Vec2(moment / mass) : Vec2(0, 0);
     std::ostringstream row;
     row << w.step << ',' << exact(w.time) << ',' << exact(mass) << ',' << exact(c.x()) << ',' << exact(c.y());
-    csv_.write(w.output_dir, row.str());
+    write_row(w, row.str());
   }
-  void finish(const World&) override {}
-  // The series is the plugin's only state: how far its file got, for resumed runs.
-  std::vector<std::string> files() const override { return {csv_.file_name()}; }
-  void save_state(StateWriter& out) const override { csv_.save_state(out); }
-  void load_state(StateReader& in, const World& w) override { csv_.load_state(in, w.output_dir); }
-
- private:
-  long long every_;
-  CsvSeries csv_;
 };
 
 void register_plugins(Registry& registry) {

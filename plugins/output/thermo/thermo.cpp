@@ -10,12 +10,10 @@
 namespace polydem {
 
 ThermoOutput::ThermoOutput(long long every, const std::string& file, bool screen)
-    : every_(every),
-      csv_(file, "step,time,particles,contacts,kinetic_energy,rotational_energy,gravitational_energy,"
-                 "contact_energy,total_energy"),
+    : CsvSeriesObserver(every, file,
+                        "step,time,particles,contacts,kinetic_energy,rotational_energy,gravitational_energy,"
+                        "contact_energy,total_energy"),
       screen_(screen) {}
-
-void ThermoOutput::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
 
 void ThermoOutput::observe(const World& w) {
   if (!observes_at(w.step)) return;
@@ -26,7 +24,7 @@ void ThermoOutput::observe(const World& w) {
   row << w.step << ',' << exact(w.time) << ',' << w.bodies.mobile_count() << ',' << touching << ','
       << exact(e.kinetic) << ',' << exact(e.rotational) << ',' << exact(e.gravitational) << ','
       << exact(e.contact) << ',' << exact(e.total());
-  csv_.write(w.output_dir, row.str());
+  write_row(w, row.str());
   if (!w.log && !screen_) return;
   auto send = [&](const std::string& line) {
     if (w.log) w.log(line, screen_);

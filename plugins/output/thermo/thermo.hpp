@@ -4,24 +4,16 @@
 // gravitational, stored in contact springs, and their total). The same row, in columns, goes to
 // the run's log (log.polydem) and, with `screen yes`, to the terminal, as LAMMPS prints it.
 #include "core/energy.hpp"
-#include "core/stages.hpp"
-#include "io/csv_series.hpp"
+#include "io/csv_series_observer.hpp"
 
 namespace polydem {
 
-class ThermoOutput final : public Output {
+class ThermoOutput final : public CsvSeriesObserver<Output> {
  public:
   ThermoOutput(long long every, const std::string& file, bool screen = false);
   void observe(const World& world) override;
-  bool observes_at(long long step) const override { return step % every_ == 0; }
-  void finish(const World&) override {}
-  std::vector<std::string> files() const override { return {csv_.file_name()}; }
-  void save_state(StateWriter& out) const override { csv_.save_state(out); }
-  void load_state(StateReader& in, const World& world) override;
 
  private:
-  long long every_;
-  CsvSeries csv_;
   bool screen_;
   bool header_sent_ = false;  // the columns' names go before the first row of the log and screen
 };

@@ -7,8 +7,6 @@
 
 namespace polydem {
 
-void WallForceProbe::load_state(StateReader& in, const World& w) { csv_.load_state(in, w.output_dir); }
-
 void WallForceProbe::observe(const World& w) {
   if (!observes_at(w.step)) return;
   const ParticleStore& b = w.bodies;
@@ -17,7 +15,7 @@ void WallForceProbe::observe(const World& w) {
     std::ostringstream row;
     row << w.step << ',' << exact(w.time) << ',' << b.id[i] << ',' << exact(b.force[i].x()) << ','
         << exact(b.force[i].y()) << ',' << exact(b.torque[i]);
-    csv_.write(w.output_dir, row.str());
+    write_row(w, row.str());
   }
 }
 
