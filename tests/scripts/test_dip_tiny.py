@@ -6,7 +6,6 @@ files differ in their source line only. What it does not check: whether 200 grai
 (they are too few), and the resume of a run stopped half-way (tests/app/test_resume_cli.cpp
 checks polydem's --resume)."""
 import json
-import os
 import pathlib
 import shutil
 import subprocess

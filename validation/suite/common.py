@@ -1,5 +1,6 @@
 """Paths, the polydem binary, running a command with its log and wall time, the common files."""
 import csv
+import json
 import os
 import pathlib
 import shutil
@@ -94,6 +95,15 @@ def read_csv(path):
                     out[k] = v
             rows.append(out)
     return rows
+
+
+def write_record(path, record):
+    """One run's record as JSON, whole or not at all (a stopped study leaves no half record)."""
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(record) + "\n")
+    tmp.replace(path)
 
 
 def write_csv(path, header, rows):

@@ -24,7 +24,6 @@ import concurrent.futures
 import hashlib
 import json
 import math
-import os
 import pathlib
 import shutil
 import statistics
@@ -32,7 +31,7 @@ import subprocess
 import sys
 
 from . import profiles, runner
-from .common import VALIDATION, RunFailed, freeze_polydem, polydem_binary, read_csv, run_logged, write_csv
+from .common import VALIDATION, RunFailed, freeze_polydem, polydem_binary, read_csv, run_logged, write_csv, write_record
 from .floor import heap_floor_contacts, heap_members, heap_shape
 
 CASES = {"point": VALIDATION / "cases" / "dip_point.case", "rain": VALIDATION / "cases" / "dip_rain.case"}
@@ -107,10 +106,7 @@ def run_one(source, variables, directory, record_path, threads):
     record = {**key, "polydem": version, "state_hash": summary["state_hash"], "steps": summary["steps"],
               "settled_time": summary.get("settled_time"), "threads": summary["threads"],
               "wall": wall, "resumed": resume, **measure(directory / "raw")}
-    record_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = record_path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(record) + "\n")
-    tmp.replace(record_path)
+    write_record(record_path, record)
     return {**record, "skipped": False}
 
 

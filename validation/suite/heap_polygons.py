@@ -40,7 +40,7 @@ import statistics
 import sys
 
 from . import heap, profiles, runner
-from .common import VALIDATION, RunFailed
+from .common import VALIDATION, RunFailed, write_record
 
 CASE = VALIDATION / "cases" / "heap_polygons.case"
 NAME = "heap_polygons"
@@ -108,10 +108,7 @@ def run_one(code, variables, seed_dir, record_path, processes):
             return {"not_run": f"--analyse-only: no record, and the run in {seed_dir / code} cannot be read: {e}"}
         return {"error": str(e).strip() or type(e).__name__}
     record = {**key, "wall": wall, **measured}
-    record_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = record_path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(record) + "\n")
-    tmp.replace(record_path)
+    write_record(record_path, record)
     return {**record, "skipped": False}
 
 
