@@ -5,7 +5,8 @@ its record, saying what ran (polydem: the case's variables; the peers: the expor
 SHA-256); the rest rows of every code and polydem's own rows (the shared binning against its
 probe, the pour against the exported plan) are there and pass; polydem is compared with each clump
 code (profile, half-width, height, angle), reported and not judged at this size; the clumps
-are compared with each other in the findings; a second call keeps every run. What it does not
+are compared with each other in the findings; a second call keeps every run, and --analyse-only
+measures no run directory that does not say it ran this key. What it does not
 check: whether the heaps agree (150 grains and 2 seeds cannot say; the full suite judges at 8 seeds
 of 1000), and the clumps' mass and inertia (test_lammps_clumps.py, test_yade_clumps.py)."""
 import json
@@ -58,6 +59,14 @@ if summary_path.exists():
     second = subprocess.run(argv, capture_output=True, text=True)
     kept = second.stderr.count(": kept")
     check(second.returncode == 0 and kept == 6, f"the second call kept {kept} of 6 finished runs:\n{second.stderr[-2000:]}")
+    # A run directory without its record counts only if it says it ran this key: an earlier
+    # suite's run (another size, another case) left in runs/ is not measured as this one's.
+    (out / "measured" / "seed2" / "polydem.json").unlink()
+    (out / "runs" / "seed2" / "polydem" / "key.json").write_text(json.dumps({"code": "polydem", "case_sha256": "0" * 64}))
+    third = subprocess.run(argv + ["--analyse-only"], capture_output=True, text=True)
+    check("seed 2 polydem: --analyse-only: no record and no finished run of this key" in third.stderr
+          and not (out / "measured" / "seed2" / "polydem.json").exists(),
+          f"an earlier suite's run was taken for this one's:\n{third.stderr[-2000:]}")
 
 print("ok" if not failures else f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

@@ -95,18 +95,23 @@ def run_one(code, variables, seed_dir, record_path, processes):
         record = json.loads(record_path.read_text())
         if {k: record.get(k) for k in key} == key:
             return {**record, "skipped": True}
-    if runner.ANALYSE_ONLY and not (seed_dir / code).exists():
-        return {"not_run": f"--analyse-only: no record and no run in {seed_dir / code}"}
+    ran = seed_dir / code / "key.json"  # written when the run ended: what it ran
+    if runner.ANALYSE_ONLY and not (ran.exists() and json.loads(ran.read_text()) == key):
+        # No run of this key to read: none, one still going or stopped, or an earlier suite's.
+        return {"not_run": f"--analyse-only: no record and no finished run of this key in {seed_dir / code}"}
     model = json.loads(model_path.read_text())
     try:
         wall = runner.run_code(code, CASE, variables, model, seed_dir, processes)
+        if not runner.ANALYSE_ONLY:
+            ran.write_text(json.dumps(key))
         measured = heap.measure(seed_dir / code, model)
         if code == "polydem":
             measured.update(heap.polydem_checks(seed_dir / code, model))
-    except (RunFailed, NotImplementedError, OSError, ValueError, KeyError, StopIteration) as e:
+    except Exception as e:  # one run's failure, whatever a reader raises, is that run's row
+        message = str(e).strip() if isinstance(e, RunFailed) else f"{type(e).__name__}: {e}"
         if runner.ANALYSE_ONLY:  # a run stopped before its end has no files to read: not a failure
-            return {"not_run": f"--analyse-only: no record, and the run in {seed_dir / code} cannot be read: {e}"}
-        return {"error": str(e).strip() or type(e).__name__}
+            return {"not_run": f"--analyse-only: no record, and the run in {seed_dir / code} cannot be read: {message}"}
+        return {"error": message}
     record = {**key, "wall": wall, **measured}
     write_record(record_path, record)
     return {**record, "skipped": False}
@@ -183,7 +188,11 @@ def analyse(out, codes, seeds, particles, outcome):
     results += heap.polydem_rows(per_code.get("polydem", []), NAME)
     results += agreement_rows(per_code, judged)
     heap.write_profiles(out, per_code, "profiles.csv")
-    extra = {"findings": [heap.findings(per_code, NAME), control_table(per_code)]
+    waiting = [r for r in runs if "not_run" in r]
+    progress = ([f"**Under way: {len(runs) - len(waiting)} of {len(runs)} runs finished**; not yet run: "
+                 + ", ".join(f"{r['case'].split('_')[-1]} {r['code']}" for r in waiting)
+                 + ". The same command goes on with them."] if waiting else [])
+    extra = {"findings": progress + [heap.findings(per_code, NAME), control_table(per_code)]
              + ([] if judged else ["Fewer than 3 seeds or 1000 particles: the tolerances of the rest rows are 5%, and the "
                                    "agreement rows with fewer seeds than can reject are reported (`judged_pass`)."]),
              "plots": [heap.plot(out, per_code, f"{NAME}: normalised base pressure, mean and spread over seeds",
