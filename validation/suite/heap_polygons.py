@@ -108,10 +108,8 @@ def run_one(code, variables, seed_dir, record_path, processes):
         if code == "polydem":
             measured.update(heap.polydem_checks(seed_dir / code, model))
     except Exception as e:  # one run's failure, whatever a reader raises, is that run's row
-        message = str(e).strip() if isinstance(e, RunFailed) else f"{type(e).__name__}: {e}"
-        if runner.ANALYSE_ONLY:  # a run stopped before its end has no files to read: not a failure
-            return {"not_run": f"--analyse-only: no record, and the run in {seed_dir / code} cannot be read: {message}"}
-        return {"error": message}
+        # (with --analyse-only too: the run ended, by its key.json, and its files cannot be read)
+        return {"error": str(e).strip() if isinstance(e, RunFailed) else f"{type(e).__name__}: {e}"}
     record = {**key, "wall": wall, **measured}
     write_record(record_path, record)
     return {**record, "skipped": False}
