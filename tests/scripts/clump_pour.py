@@ -1,6 +1,6 @@
 """The clump tests' 20-heptagon pour and the checks of the common files any code's clump deck must
-pass (used by test_liggghts_clumps.py; test_lammps_clumps.py and test_yade_clumps.py carry their own
-copies of the same steps).
+pass, and the readers they share (used by test_lammps_clumps.py and test_liggghts_clumps.py;
+test_yade_clumps.py still carries its own copies of the same steps).
 
 export_pour(polydem, directory, force, variables): validation/cases/heap_polygons.case with its
 force line replaced by `force`, exported with `-var NAME VALUE` for each of `variables`, into
@@ -12,15 +12,49 @@ and in the trajectory's last step, at rest (speed and rim speed |omega| R below 
 carrying sum(m g) within 1%, every centre above the floor by its polygon's smallest inscribed
 distance less 2 sum(m g)/kn, final.csv's radius the model's equal-area radius.
 """
+import csv
 import json
 import math
 import pathlib
 import re
 import subprocess
 
-from test_lammps_clumps import read_csv, smallest_inscribed
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
+# The pour: 20 heptagons under the disc suite's Hooke law, 2.4 s (the pour ends at 0.19 s).
+FORCE = "force hooke kn 5e5 damping 1500 friction 0.5"
+VARIABLES = {"count": "20", "steps": "120000"}
+
+
+def read_csv(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def dump_snapshots(path):
+    """(step, columns, rows of floats) of each snapshot of a LAMMPS text dump."""
+    out = []
+    lines = pathlib.Path(path).read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith("ITEM: TIMESTEP"):
+            step, n = int(lines[k + 1]), int(lines[k + 3])
+            cols = lines[k + 8].split()[2:]
+            rows = [[float(v) for v in lines[k + 9 + i].split()] for i in range(n)]
+            out.append((step, cols, rows))
+            k += 9 + n
+        else:
+            k += 1
+    return out
+
+
+def smallest_inscribed(corners):
+    """Distance from the centre of mass (the body frame's origin) to the nearest edge line."""
+    d = math.inf
+    for (x0, y0), (x1, y1) in zip(corners, corners[1:] + corners[:1]):
+        ex, ey = x1 - x0, y1 - y0
+        d = min(d, abs(x0 * ey - y0 * ex) / math.hypot(ex, ey))
+    return d
 
 
 def export_pour(polydem, directory, force, variables):

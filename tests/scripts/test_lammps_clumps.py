@@ -30,12 +30,10 @@ Usage: POLYDEM=path/to/polydem /usr/bin/python3 tests/scripts/test_lammps_clumps
 (POLYDEM unset: build/polydem of this tree).  Needs `lmp` (Debian's lammps) on PATH; exits 77
 without it, non-zero on any failure.
 """
-import csv
 import json
 import math
 import os
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
@@ -44,41 +42,8 @@ import tempfile
 REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "validation"))
 from translators import lammps  # noqa: E402
-
-FORCE = "force hooke kn 5e5 damping 1500 friction 0.5"
-VARIABLES = {"count": "20", "steps": "120000"}
-
-
-def read_csv(path):
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
-
-
-def dump_snapshots(path):
-    """(step, columns, rows of floats) of each snapshot of a LAMMPS text dump."""
-    out = []
-    lines = pathlib.Path(path).read_text().splitlines()
-    k = 0
-    while k < len(lines):
-        if lines[k].startswith("ITEM: TIMESTEP"):
-            step, n = int(lines[k + 1]), int(lines[k + 3])
-            cols = lines[k + 8].split()[2:]
-            rows = [[float(v) for v in lines[k + 9 + i].split()] for i in range(n)]
-            out.append((step, cols, rows))
-            k += 9 + n
-        else:
-            k += 1
-    return out
-
-
-def smallest_inscribed(corners):
-    """Distance from the centre of mass (the body frame's origin) to the nearest edge line."""
-    d = math.inf
-    for (x0, y0), (x1, y1) in zip(corners, corners[1:] + corners[:1]):
-        ex, ey = x1 - x0, y1 - y0
-        d = min(d, abs(x0 * ey - y0 * ex) / math.hypot(ex, ey))
-    return d
-
+from clump_pour import (FORCE, VARIABLES, Checks, check_common_files, dump_snapshots,  # noqa: E402
+                        export_pour)
 
 def main():
     polydem = pathlib.Path(os.environ.get("POLYDEM", REPO / "build" / "polydem"))
@@ -86,24 +51,10 @@ def main():
     if shutil.which("lmp") is None:
         print("test_lammps_clumps: no lmp on PATH; skipped")
         return 77
-    failures = []
-
-    def check(ok, what):
-        print(("ok   " if ok else "FAIL ") + what)
-        if not ok:
-            failures.append(what)
-
+    check = Checks("test_lammps_clumps")
     with tempfile.TemporaryDirectory(prefix="lammps_clumps_") as tmp:
         tmp = pathlib.Path(tmp)
-        case = (REPO / "validation" / "cases" / "heap_polygons.case").read_text()
-        case, n = re.subn(r"(?m)^force\s.*$", FORCE, case)
-        assert n == 1, "heap_polygons.case: one force line expected"
-        (tmp / "clumps.case").write_text(case)
-        argv = [str(polydem), "export", "--to", "json", str(tmp / "clumps.case"), str(tmp / "model")]
-        for k, v in VARIABLES.items():
-            argv += ["-var", k, v]
-        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
-        model = json.loads((tmp / "model" / "model.json").read_text())
+        model = export_pour(polydem, tmp, FORCE, VARIABLES)
         parts = {int(p["id"]): p for p in model["particles"]}
         assert len(parts) == 20 and all(p["shape"] == "polygon" for p in parts.values())
         assert max(int(p["step"]) for p in parts.values()) < model["steps"]
@@ -155,14 +106,7 @@ def main():
             (run / "log.lammps").read_text()[-3000:]
         lammps.read_results(run)
 
-        final = read_csv(run / "out" / "final.csv")
-        traj = read_csv(run / "out" / "trajectory.csv")
-        floor = read_csv(run / "out" / "floor.csv")
-        ids = sorted(int(r["id"]) for r in final)
-        check(ids == sorted(parts), f"count: {len(ids)} clumps in final.csv, model has {len(parts)}")
-        last = [r for r in traj if int(r["step"]) == model["steps"]]
-        check(sorted(int(r["id"]) for r in last) == sorted(parts),
-              f"trajectory's last step {model['steps']}: {len(last)} rows, one per clump")
+        check_common_files(check, model, run / "out")
 
         atoms = dump_snapshots(run / "test_atoms.dump")[-1]
         ax = {c: i for i, c in enumerate(atoms[1])}
@@ -177,43 +121,13 @@ def main():
               f"in the plane: {len(atoms[2])} atoms, max |z| {zmax:.1e} m, max |vz| {vzmax:.1e} m/s; "
               f"bodies max |z|, |vz| {bzmax:.1e}")
 
-        vmax = max(math.hypot(float(r["vx"]), float(r["vy"])) for r in final)
-        rim = max(abs(float(r["omega"])) * parts[int(r["id"])]["bounding_radius"] for r in last)
-        check(vmax < 1e-6 and rim < 1e-6,
-              f"at rest: largest speed {vmax:.1e} m/s, largest rim speed {rim:.1e} m/s (< 1e-6)")
-
         dm = max(abs(body[i][bx["mass"]] / parts[i]["mass"] - 1) for i in body)
         di = max(abs(max(body[i][bx[k]] for k in ("inertiax", "inertiay", "inertiaz"))
                      / parts[i]["inertia"] - 1) for i in body)
         check(dm < 1e-12, f"mass: each body's mass vs the model's, max relative error {dm:.1e}")
         check(di < 1e-12, f"inertia: each body's z moment vs the model's, max relative error {di:.1e}")
 
-        g = math.hypot(*model["gravity"])
-        weight = g * sum(parts[i]["mass"] for i in ids)
-        carried = sum(float(r["fn"]) for r in floor)
-        check(abs(carried / weight - 1) < 0.01,
-              f"floor: carries {carried:.9g} N/m of sum(m g) = {weight:.9g} N/m "
-              f"(ratio {carried / weight:.9f}, {len(floor)} disc contacts)")
-
-        wall = next(w for w in model["walls"] if w["name"] == "floor")
-        (px, py), (nx, ny) = wall["point"], wall["normal"]
-        nn = math.hypot(nx, ny)
-        tol = 2 * weight / model["contact"]["kn"]
-        worst = math.inf
-        for r in final:
-            p = parts[int(r["id"])]
-            height = ((float(r["x"]) - px) * nx + (float(r["y"]) - py) * ny) / nn
-            worst = min(worst, height - smallest_inscribed(p["corners"]))
-        check(worst >= -tol, f"above the floor: smallest (centre height - smallest inscribed "
-              f"distance) {worst:.2e} m (>= -{tol:.1e} m)")
-        dr = max(abs(float(r["radius"]) - parts[int(r["id"])]["radius"]) for r in final)
-        check(dr == 0.0, f"final.csv radius = the model's equal-area radius (max difference {dr:.1e})")
-
-    if failures:
-        print(f"test_lammps_clumps: {len(failures)} check(s) failed")
-        return 1
-    print("test_lammps_clumps: all checks passed")
-    return 0
+    return check.finish()
 
 
 if __name__ == "__main__":

@@ -51,8 +51,7 @@ import time
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "validation"))
-from clump_pour import Checks, check_common_files, export_pour  # noqa: E402
-from test_lammps_clumps import FORCE, dump_snapshots, read_csv  # noqa: E402
+from clump_pour import FORCE, Checks, check_common_files, dump_snapshots, export_pour, read_csv  # noqa: E402
 from translators import liggghts, liggghts_clumps  # noqa: E402
 
 VARIABLES = {"count": 20, "steps": 200000}
